@@ -1,0 +1,30 @@
+# thermalDEMFoam: the DEM library, its tests and benchmarks (CMake), and the OpenFOAM solver
+# (built from its Make/files and Make/options, see cmake/foamApplication.cmake).
+cmake_minimum_required(VERSION 3.18)
+project(thermalDEMFoam LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+option(THERMALDEM_NATIVE "Tune for this machine's CPU (-march=native)" ON)
+if(THERMALDEM_NATIVE)
+    add_compile_options(-march=native)
+endif()
+option(THERMALDEM_SOLVER "Build the OpenFOAM solver (needs FOAM_SRC)" ON)
+
+find_package(Eigen3 3.3 NO_MODULE)
+
+add_subdirectory(libthermalDEM)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)
+
+if(THERMALDEM_SOLVER)
+    include(cmake/foamApplication.cmake)
+    add_subdirectory(solvers)
+endif()

@@ -1,0 +1,3 @@
+list(APPEND THERMALDEM_SOURCES
+    common/version.cpp
+)

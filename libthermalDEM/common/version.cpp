@@ -1,0 +1,8 @@
+// The library's version, reported in the solver's banner.
+#include "common/version.hpp"
+
+namespace thermalDEM {
+
+const char* version() { return "0.1"; }
+
+} // namespace thermalDEM

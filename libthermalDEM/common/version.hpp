@@ -1,0 +1,7 @@
+#pragma once
+
+namespace thermalDEM {
+
+const char* version();
+
+} // namespace thermalDEM

@@ -1,0 +1,1 @@
+foam_application(thermalDEMFoam ${CMAKE_CURRENT_SOURCE_DIR}/thermalDEMFoam)

@@ -1,0 +1,1 @@
+thermalDEM_add_test(test_selector test_selector.cpp)

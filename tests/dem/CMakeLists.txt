@@ -1,0 +1,1 @@
+# DEM engine tests (issue: DEM engine)

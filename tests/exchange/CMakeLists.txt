@@ -1,0 +1,1 @@
+# Exchange model tests (issue: Exchange models)
