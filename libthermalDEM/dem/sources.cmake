@@ -1,1 +1,3 @@
-list(APPEND THERMALDEM_SOURCES)
+list(APPEND THERMALDEM_SOURCES
+    dem/hertz.cpp
+)

@@ -1,0 +1,38 @@
+// Stability advisor: the time scales that bound an explicit DEM step, and the check that refuses
+// a step above them.
+//
+//   Rayleigh time step   t_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766), G = E/(2(1+nu))
+//                        (Li, Xu & Thornton 2005, Powder Technol. 160:219) [s]
+//   Hertz contact time   t_c = 2.943275 delta_max / v at the largest expected impact speed v [s]
+//   thermal, explicit    m c_p / (sum H + h S)  (forward Euler limit is 2x this; 1x kept) [s]
+//   drag relaxation      m / beta (reported; the exponential drag update is stable for any) [s]
+//
+// The DEM step must satisfy dt <= rayleighFraction t_R and dt <= t_c / contactSteps; with the
+// explicit temperature integrator also dt <= thermal limit. Otherwise System::initialise()
+// throws InputError naming the limit, its value and the remedies, unless the caller opted out.
+#pragma once
+
+#include <string>
+
+namespace thermalDEM {
+
+double rayleighTimeStep(double R, double rho, double E, double nu);
+
+struct StabilityReport
+{
+    double dt = 0;
+    double rayleigh = 0;            // smallest t_R over particles [s]
+    double impactSpeed = 0;         // largest expected impact speed used [m/s]
+    double contactDuration = 0;     // shortest Hertz contact time at that speed [s]
+    double thermalExplicit = 0;     // smallest m c_p / (sum H + hS) over particles [s] (inf if none)
+    double thermalConduction = 0;   // smallest m c_p / sum H (the part left explicit) [s]
+    double dragRelaxation = 0;      // smallest m / beta [s] (inf without drag)
+    double dtMechanical = 0;        // min(rayleighFraction t_R, t_c / contactSteps) [s]
+    double dtThermal = 0;           // thermal limit of the selected integrator [s]
+    std::string limiting;           // name of the binding limit
+
+    // Multi-line human-readable summary, one time scale a line.
+    std::string text() const;
+};
+
+} // namespace thermalDEM

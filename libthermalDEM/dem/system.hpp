@@ -1,0 +1,166 @@
+// The DEM system: particles, materials, walls, settings, and step().
+//
+// Typical use (see tests/dem for complete examples):
+//
+//   MaterialTable mats;  int al = mats.add({...});
+//   DEMSettings s;  s.dt = 1e-6;  s.gravity = {0, 0, -9.81};
+//   System sys(mats, s);
+//   sys.addParticle({...});  sys.addWall(PlaneWall{...});
+//   sys.initialise();          // validates, logs the stability report, refuses unstable dt
+//   for (...) {
+//       auto& p = sys.particles();          // set p.beta, p.uFluid, p.hS, p.TFluid, p.fExt ...
+//       sys.step();                         // one DEM step of s.dt
+//   }
+//   // read p.fluidImpulse[i], p.fluidHeat[i]; then sys.resetExchange()
+//
+// One step (velocity Verlet, forces from the half-step velocity):
+//   v += dt/2 (f/m + g) and drag exactly; omega += dt/2 torque/I;  x += dt v;
+//   rebuild the neighbour list if needed; f, torque, Q = contacts + fExt, qExt;
+//   v += dt/2 (...) as above;  omega likewise;  T advanced by the selected integrator.
+#pragma once
+
+#include "dem/material.hpp"
+#include "dem/neighbour.hpp"
+#include "dem/particles.hpp"
+#include "dem/stability.hpp"
+#include "dem/walls.hpp"
+#include "dem/conduction.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace thermalDEM {
+
+enum class TemperatureIntegrator { explicitEuler, exponential };
+
+// "explicit" (seed eq. 14) or "exponential" (convective term exact, stable at any dt).
+const Selector<TemperatureIntegrator>& temperatureIntegrators();
+
+struct DEMSettings
+{
+    double dt = 0;                          // DEM time step [s]
+    Vec3 gravity{0, 0, -9.81};              // [m/s2]
+    double skin = 0;                        // Verlet skin [m]; 0: 0.1 * largest radius
+    bool rollingFriction = true;            // EPSD rolling torque where muRoll > 0
+    bool conduction = true;                 // contact conduction
+    std::string conductionCorrection = "none";      // none | ZhouYuZulli | Morris
+    std::string temperatureIntegrator = "explicit"; // explicit | exponential
+    bool frictionalHeating = false;         // Phi_mu of seed eq. 13
+    bool impactHeating = false;             // Phi_impact of seed eq. 13 (damping work)
+    // Stability
+    double maxImpactSpeed = 0;              // [m/s]; 0: estimated from gravity, size, uFluid
+    double rayleighFraction = 0.3;          // dt <= this * Rayleigh time
+    double contactSteps = 20;               // dt <= Hertz contact time / this
+    bool allowUnstableTimeStep = false;     // opt-out: only log the violation
+    double energyGainTolerance = 0.02;      // contact released faster than e * approach * (1+tol)
+    // Input checks
+    double maxInitialOverlap = 0.05;        // largest overlap / smaller radius at start [-]
+    // Log sink for the stability report etc.; empty: std::clog.
+    std::function<void(const std::string&)> log;
+};
+
+// Running sums of energies [J] for budgets and tests.
+struct EnergyBudget
+{
+    double kinetic = 0, rotational = 0, gravity = 0, elastic = 0;
+    double heat = 0;                // sum m c_p T over owned particles
+    double dissipated = 0;          // work removed by damping and sliding (accumulated)
+    double frictionHeat = 0;        // heat added by Phi_mu (accumulated)
+    double impactHeat = 0;          // heat added by Phi_impact (accumulated)
+    double wallHeat = 0;            // heat received from walls by conduction (accumulated)
+    double mechanical() const { return kinetic + rotational + gravity + elastic; }
+};
+
+// What the run detected about itself.
+struct Diagnostics
+{
+    long energyGainContacts = 0;    // contacts that ended faster than they began (beyond e)
+    double worstReboundRatio = 0;   // largest (release speed)/(e * approach speed) seen
+    std::string lastWarning;
+};
+
+class System
+{
+public:
+    System(MaterialTable materials, DEMSettings settings);
+
+    // Set-up
+    std::int64_t addParticle(const ParticleInit& p, bool ghost = false);
+    int addWall(const PlaneWall& w);
+    int addWall(const TriangleWall& w);
+    // Validate input, compute the stability report, build the lists and the initial forces.
+    void initialise();
+
+    // One DEM step of settings().dt; run(n) = n steps.
+    void step();
+    void run(long n);
+
+    // Access
+    Particles& particles() { return p_; }
+    const Particles& particles() const { return p_; }
+    const MaterialTable& materials() const { return mats_; }
+    const DEMSettings& settings() const { return set_; }
+    const StabilityReport& stability() const { return report_; }
+    const Diagnostics& diagnostics() const { return diag_; }
+    const NeighbourList& neighbours() const { return nl_; }
+    const std::vector<PlaneWall>& planes() const { return planes_; }
+    const std::vector<TriangleWall>& meshes() const { return meshes_; }
+    double time() const { return time_; }
+    long steps() const { return steps_; }
+
+    // Energies now (elastic: stored in normal and tangential springs).
+    EnergyBudget energy() const;
+
+    // Zero fluidImpulse and fluidHeat (call after the fluid has taken them).
+    void resetExchange();
+
+    // Move the triangles of mesh k (same connectivity); e.g. a moving mesh patch.
+    void setMeshVertices(int k, const std::vector<Vec3>& vertices);
+
+    // Reorder particles along cells (better cache use). Indices change, gids do not.
+    // Never called by step(); call between steps when convenient.
+    void sortSpatially();
+
+    // Index of the particle with this gid, or -1.
+    long indexOf(std::int64_t gid) const;
+
+private:
+    MaterialTable mats_;
+    DEMSettings set_;
+    Particles p_;
+    NeighbourList nl_;
+    std::vector<PlaneWall> planes_;
+    std::vector<TriangleWall> meshes_;
+    StabilityReport report_;
+    Diagnostics diag_;
+    std::vector<PairCoefficients> planeCoef_, meshCoef_;   // [wall * nMat + material]
+    ConductionCorrection correction_ = ConductionCorrection::none;
+    TemperatureIntegrator tint_ = TemperatureIntegrator::explicitEuler;
+    std::vector<ContactState> planeState_;      // [i * nPlanes + w]
+    // triangle candidates: CSR over particles, entries (mesh, triangle) + history
+    std::vector<std::uint32_t> triStart_;
+    std::vector<std::uint32_t> triMesh_, triIndex_;
+    std::vector<ContactState> triState_;
+    std::vector<double> sumH_;                  // per particle, last step [W/K]
+    double time_ = 0;
+    long steps_ = 0;
+    double dissipated_ = 0, frictionHeat_ = 0, impactHeat_ = 0, wallHeat_ = 0;
+    std::int64_t nextGid_ = 0;
+    bool initialised_ = false;
+
+    void validate() const;
+    void assessStability();
+    void rebuildLists();
+    void rebuildTriangleCandidates();
+    void computeForces(double dtHistory);
+    void pairForces(double dtHistory);
+    void planeForces(double dtHistory);
+    void triangleForces(double dtHistory);
+    void kick(double h);
+    void drift(double dt);
+    void advanceTemperature(double dt);
+    void log(const std::string& s) const;
+};
+
+} // namespace thermalDEM
