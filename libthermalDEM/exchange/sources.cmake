@@ -1,1 +1,11 @@
-list(APPEND THERMALDEM_SOURCES)
+list(APPEND THERMALDEM_SOURCES
+    exchange/inputChecks.cpp
+    exchange/drag.cpp
+    exchange/particleForces.cpp
+    exchange/convection.cpp
+    exchange/wallConvection.cpp
+    exchange/equilibrium.cpp
+    exchange/sphereGeometry.cpp
+    exchange/revVoidFraction.cpp
+    exchange/cellVoidFraction.cpp
+)

@@ -1,1 +1,2 @@
 # Exchange model tests (issue: Exchange models)
+thermalDEM_add_test(test_exchange_drag test_drag.cpp)

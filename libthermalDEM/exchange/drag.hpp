@@ -1,0 +1,99 @@
+// Fluid-particle drag laws (seed paper eqs. 7-8 and two alternatives), per particle.
+//
+// Every law returns the drag coefficient beta [kg/s] of one particle, defined by
+//
+//     F_D = beta (u_f - u_p)                                                     [N]
+//
+// so that the particle update (DEM side) and the fluid momentum equation (solver side) can both
+// treat the drag semi-implicitly: beta depends on the slip only through C_D(Re_p).
+//
+// Velocity convention (checked against the seed's eqs. 7-8 and Di Felice 1994, whose form
+// eq. 7 is): u_f is the INTERSTITIAL (intrinsic phase-averaged) fluid velocity, u_p the particle
+// velocity, eps the local void fraction; eps u_f is the superficial velocity. Hence
+//   - eps^2 |u_f - u_p| (u_f - u_p) in eq. 7 is |eps (u_f - u_p)| eps (u_f - u_p), the superficial
+//     slip squared; reading u_f as superficial would double-count eps (the two readings differ by
+//     eps^2 in F and by eps in Re_p);
+//   - Re_p = eps d |u_f - u_p| / nu_f (eq. 8) is the Reynolds number of the superficial slip.
+// The seed's inlet speed (0.187 m/s) is a superficial velocity; at the inlet, where eps = 1, the
+// two coincide. A solver whose velocity field is superficial must divide it by eps before
+// calling these functions.
+//
+// The voidage exponent: the seed writes eps^2 f(eps)^m with f(eps) = eps^(-m.n), "m.n = 4.75";
+// we read this, as the reference data does, as the single factor eps^(-chi) with chi = 4.75.
+//
+// Buoyancy is NOT in beta: add the pressure-gradient force (exchange/particleForces.hpp).
+#pragma once
+
+#include "common/selector.hpp"
+
+namespace thermalDEM {
+namespace exchange {
+
+// State of one particle in the fluid, SI units.
+struct DragInput
+{
+    double d;       // particle diameter [m], > 0
+    double eps;     // local void fraction [-], 0 < eps <= 1
+    double slip;    // |u_f - u_p|, interstitial fluid minus particle velocity [m/s], >= 0
+    double rhoF;    // fluid density [kg/m3], > 0
+    double nuF;     // fluid kinematic viscosity [m2/s], > 0
+};
+
+// Coefficients of the drag laws. chi is used by BrownLawler only (DiFelice computes its own
+// exponent, WenYu has the fixed 3.65).
+struct DragCoeffs
+{
+    double chi = 4.75;  // voidage exponent of the seed's eq. 7 [-]
+};
+
+// Re_p = eps d |u_f - u_p| / nu_f [-] (seed eq. 8). Throws InputError on bad input.
+double particleReynolds(const DragInput& in);
+
+// Brown & Lawler (2003), J. Environ. Eng. 129(3):222-231, eq. 19; valid Re < 2e5:
+//     C_D = 24/Re (1 + 0.150 Re^0.681) + 0.407 / (1 + 8710/Re)                     [-]
+double brownLawlerCD(double Re);
+
+// C_D Re of Brown & Lawler, finite at Re = 0 (24 there), for beta without a 0/0:
+//     C_D Re = 24 (1 + 0.150 Re^0.681) + 0.407 Re^2 / (Re + 8710)                  [-]
+double brownLawlerCDRe(double Re);
+
+// Dallavalle's C_D as used by Di Felice (1994): C_D = (0.63 + 4.8 / sqrt(Re))^2   [-]
+double dallavalleCD(double Re);
+
+// Schiller-Naumann C_D as used by Wen & Yu: 24/Re (1 + 0.15 Re^0.687) for Re < 1000,
+// 0.44 above                                                                      [-]
+double schillerNaumannCD(double Re);
+
+// Di Felice (1994) voidage exponent: chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2 / 2)  [-]
+// (at Re = 0 the limit 3.7 is returned).
+double diFeliceChi(double Re);
+
+// Seed eqs. 7-8: Brown-Lawler C_D, Di Felice's form with a fixed exponent chi (default 4.75):
+//     F = C_D/8 pi rho_f d^2 eps^2 |u_f - u_p| (u_f - u_p) eps^-chi
+//     beta = pi/8 rho_f d nu_f eps^(1 - chi) (C_D Re_p)                            [kg/s]
+// Valid: Re_p < 2e5 (C_D); chi = 4.75 is the seed's fit for its aluminium-water bed.
+double BrownLawler(const DragInput& in, const DragCoeffs& c = DragCoeffs());
+
+// Di Felice (1994), Int. J. Multiphase Flow 20(1):153-159: Dallavalle C_D and variable
+// exponent chi(Re_p) above, same form as BrownLawler:
+//     beta = pi/8 rho_f d^2 eps^(2 - chi) C_D |u_f - u_p|                          [kg/s]
+// Valid: 1e-2 < Re_p < 1e4, 0.4 < eps <= 1 (the data Di Felice fitted). c is not used.
+double DiFelice(const DragInput& in, const DragCoeffs& c = DragCoeffs());
+
+// Wen & Yu (1966), Chem. Eng. Prog. Symp. Ser. 62:100-111, per particle (Gidaspow's beta
+// per unit volume times V_p/(1 - eps)):
+//     beta = pi/8 rho_f d^2 eps^(2 - 3.65) C_D |u_f - u_p|,  C_D Schiller-Naumann   [kg/s]
+// Valid: dilute to moderately dense beds, eps > 0.8 by Gidaspow's usage. c is not used.
+double WenYu(const DragInput& in, const DragCoeffs& c = DragCoeffs());
+
+// A drag law, as selected by name.
+using DragLaw = double (*)(const DragInput&, const DragCoeffs&);
+
+// The drag laws by name (keyword "dragModel"): BrownLawler, DiFelice, WenYu.
+const Selector<DragLaw>& dragLaws();
+
+// Shorthand: dragLaws().select(name); throws InputError listing valid names if unknown.
+DragLaw selectDrag(const std::string& name);
+
+} // namespace exchange
+} // namespace thermalDEM

@@ -1,0 +1,41 @@
+#include "exchange/particleForces.hpp"
+
+#include "exchange/inputChecks.hpp"
+
+namespace thermalDEM {
+namespace exchange {
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+}
+
+double sphereVolume(double d)
+{
+    requirePositive("sphereVolume", "diameter", d);
+    return pi * d * d * d / 6.0;
+}
+
+Vector pressureGradientForce(double d, const Vector& gradP)
+{
+    const double V = sphereVolume(d);
+    return {-V * gradP[0], -V * gradP[1], -V * gradP[2]};
+}
+
+double addedMass(double d, double rhoF, const AddedMass& am)
+{
+    requirePositive("addedMass", "diameter", d);
+    requirePositive("addedMass", "rhoFluid", rhoF);
+    if (!am.enabled) return 0.0;
+    requireNonNegative("addedMass", "Ca", am.Ca);
+    return am.Ca * rhoF * sphereVolume(d);
+}
+
+Vector addedMassForce(double d, double rhoF, const Vector& DufDt, const Vector& dupdt,
+                      const AddedMass& am)
+{
+    const double ma = addedMass(d, rhoF, am);
+    return {ma * (DufDt[0] - dupdt[0]), ma * (DufDt[1] - dupdt[1]), ma * (DufDt[2] - dupdt[2])};
+}
+
+} // namespace exchange
+} // namespace thermalDEM
