@@ -1,2 +1,3 @@
 # Exchange model tests (issue: Exchange models)
 thermalDEM_add_test(test_exchange_drag test_drag.cpp)
+thermalDEM_add_test(test_exchange_convection test_convection.cpp)
