@@ -37,9 +37,9 @@ public:
     double skin = 0;
     long builds = 0;
 
-    // Rebuild from the particle positions, keeping history of pairs that are still listed.
-    // oldIndexOf[k]: index particle k had at the last build (empty: unchanged order).
-    void rebuild(const Particles& p, double skin, const std::vector<std::size_t>& oldIndexOf = {});
+    // Rebuild from the particle positions, keeping the history of pairs that are still listed
+    // (found by owner and partner gid, so any reordering of the particles in between is fine).
+    void rebuild(const Particles& p, double skin);
 
     // True when some particle moved more than skin/2 since the last build (or none was made).
     bool needsRebuild(const Particles& p) const;
@@ -47,8 +47,12 @@ public:
     // History entries of particle i (for migration): partner gids and states.
     std::size_t count(std::size_t i) const { return start[i + 1] - start[i]; }
 
+    // Particle indices in cell order (z, y, x), for spatial sorting; rebuilds the list.
+    std::vector<std::uint32_t> cellOrder(const Particles& p, double skin);
+
 private:
     std::vector<Vec3> xBuild_;      // positions at the last build
+    std::vector<std::int64_t> ownerGid_;    // gid of each list owner at the last build
     // scratch for the grid
     std::vector<std::uint32_t> cellStart_, cellOf_, sorted_;
 };

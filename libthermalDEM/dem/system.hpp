@@ -25,6 +25,7 @@
 #include "dem/stability.hpp"
 #include "dem/walls.hpp"
 #include "dem/conduction.hpp"
+#include "dem/contact.hpp"
 
 #include <functional>
 #include <string>
@@ -134,13 +135,17 @@ private:
     std::vector<TriangleWall> meshes_;
     StabilityReport report_;
     Diagnostics diag_;
-    std::vector<PairCoefficients> planeCoef_, meshCoef_;   // [wall * nMat + material]
+    struct PairKernel { KernelCoefficients k; double cond; double e; };    // cond = 2 lambda_h corr
+    std::vector<PairKernel> pairKernel_;                    // [matA * nMat + matB]
+    std::vector<PairKernel> planeKernel_, meshKernel_;      // [wall * nMat + material]
+    bool anyRolling_ = false;
     ConductionCorrection correction_ = ConductionCorrection::none;
     TemperatureIntegrator tint_ = TemperatureIntegrator::explicitEuler;
     std::vector<ContactState> planeState_;      // [i * nPlanes + w]
     // triangle candidates: CSR over particles, entries (mesh, triangle) + history
     std::vector<std::uint32_t> triStart_;
     std::vector<std::uint32_t> triMesh_, triIndex_;
+    std::vector<std::int64_t> triOwner_;
     std::vector<ContactState> triState_;
     std::vector<double> sumH_;                  // per particle, last step [W/K]
     double time_ = 0;
@@ -149,7 +154,12 @@ private:
     std::int64_t nextGid_ = 0;
     bool initialised_ = false;
 
-    void validate() const;
+    void validateParticles() const;
+    void validateOverlaps() const;
+    void checkRelease(ContactState& s, double vn, double e, const std::string& what);
+    void wallContact(std::size_t i, const Vec3& n, double delta, const PairKernel& K,
+                     ContactState& s, const KernelOptions& opt, const WallThermal& th,
+                     double dtHist);
     void assessStability();
     void rebuildLists();
     void rebuildTriangleCandidates();

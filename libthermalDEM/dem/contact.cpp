@@ -1,0 +1,26 @@
+#include "dem/contact.hpp"
+
+namespace thermalDEM {
+
+KernelCoefficients KernelCoefficients::from(const PairCoefficients& p)
+{
+    KernelCoefficients k;
+    k.Estar = p.Estar;
+    k.Gstar = p.Gstar;
+    k.damp = 2 * std::sqrt(5.0 / 6.0) * p.dampRatio;
+    k.tanRatio = std::sqrt(4 * p.Gstar / p.Estar);     // sqrt(S_t/S_n) = sqrt(8 G*/(2 E*))
+    k.mu = p.mu;
+    k.muRoll = p.muRoll;
+    k.rollDamping = p.rollDamping;
+    return k;
+}
+
+double contactElasticEnergy(const KernelCoefficients& c, double Rstar, double delta,
+                            const ContactState& s)
+{
+    if (delta <= 0) return 0;
+    const double a = std::sqrt(Rstar * delta);
+    return 8.0 / 15.0 * c.Estar * a * delta * delta + 0.5 * 8 * c.Gstar * a * norm2(s.shear);
+}
+
+} // namespace thermalDEM

@@ -1,0 +1,142 @@
+// The Hertz-Mindlin contact kernel shared by particle-particle and particle-wall contacts.
+//
+// Normal:     F_n = max(0, 4/3 E* sqrt(R*) delta^1.5 - gamma_n v_n)                 (Hertz, Tsuji)
+//             gamma_n = 2 sqrt(5/6) |beta| sqrt(S_n m*), S_n = 2 E* a, a = sqrt(R* delta),
+//             |beta| calibrated for the clipping (hertz.hpp) so the realised e is the input.
+// Tangential: xi rotated into the current tangent plane (projected, length kept), xi += v_t dt,
+//             F_t = -S_t xi - gamma_t v_t, S_t = 8 G* a, gamma_t = 2 sqrt(5/6)|beta| sqrt(S_t m*);
+//             if |F_t| > mu F_n: F_t = mu F_n F_t/|F_t| and xi = -F_t/S_t (gross sliding).
+// Rolling:    EPSD (Ai, Chen, Rotter & Ooi 2011, Powder Technol. 206:269): k_r = 2.25 S_n mu_r^2 R*^2,
+//             M_k += -k_r omega_r dt (kept in the tangent plane), |M_k| <= mu_r R* F_n;
+//             damping -eta_r 2 sqrt(I_r k_r) omega_r while the spring is not fully mobilised.
+// Validity: as hertz.hpp; sliding friction of Coulomb type; rolling resistance of EPSD type.
+// Units SI. n points from the partner to particle i; forces/torques returned act on i.
+#pragma once
+
+#include "dem/material.hpp"
+#include "dem/neighbour.hpp"
+#include "dem/vec3.hpp"
+
+#include <cmath>
+
+namespace thermalDEM {
+
+struct ContactGeometry
+{
+    Vec3 n;                 // unit normal, partner -> i
+    double delta = 0;       // overlap > 0 [m]
+    Vec3 vc;                // velocity of i's contact point relative to the partner's [m/s]
+    Vec3 omegaRel;          // omega_i - omega_j (rolling) [rad/s]
+    double Rstar = 0, mstar = 0;    // [m], [kg]
+    double Iroll = 0;       // effective rolling inertia [kg m2] (used with rolling friction)
+};
+
+struct ContactResult
+{
+    Vec3 force;             // total contact force on i [N]
+    Vec3 ft;                // its tangential part [N]
+    Vec3 mroll;             // rolling torque on i [N m] (partner gets -mroll)
+    double a = 0;           // contact radius [m]
+    double fn = 0;          // normal force magnitude [N]
+    double dampPower = 0;   // power taken by normal and tangential damping [W]
+    double slipPower = 0;   // power taken by sliding friction [W]
+};
+
+struct KernelOptions
+{
+    double dt = 0;          // history increment step (0: do not advance the history)
+    bool rolling = false;
+};
+
+// Combined damping factor 2 sqrt(5/6) |beta| and tangential/normal stiffness ratio sqrt(S_t/S_n),
+// precomputed per pair.
+struct KernelCoefficients
+{
+    double Estar, Gstar, damp, tanRatio, mu, muRoll, rollDamping;
+    static KernelCoefficients from(const PairCoefficients& c);
+};
+
+inline ContactResult hertzMindlin(const ContactGeometry& g, const KernelCoefficients& c,
+                                  ContactState& s, const KernelOptions& o)
+{
+    ContactResult r;
+    const Vec3& n = g.n;
+    const double a = std::sqrt(g.Rstar * g.delta);
+    const double Sn = 2 * c.Estar * a;
+    const double vn = dot(g.vc, n);
+    const double gn = c.damp * std::sqrt(Sn * g.mstar);
+    const double fel = (2.0 / 3.0) * Sn * g.delta;          // 4/3 E* sqrt(R*) delta^1.5
+    double fn = fel - gn * vn;
+    double dampPower = gn * vn * vn;
+    if (fn < 0)
+    {
+        fn = 0;
+        dampPower = fel * vn;       // all of the elastic force is cancelled
+    }
+    if (s.vn0 == 0) s.vn0 = vn < 0 ? -vn : 1e-300;         // first touch: approach speed
+
+    // Tangential spring, rotated into the current tangent plane.
+    const Vec3 vt = g.vc - vn * n;
+    Vec3 xi = s.shear;
+    const double xi2 = norm2(xi);
+    if (xi2 > 0)
+    {
+        xi -= dot(xi, n) * n;
+        const double p2 = norm2(xi);
+        if (p2 > 0) xi *= std::sqrt(xi2 / p2);
+    }
+    xi += o.dt * vt;
+    const double St = 8 * c.Gstar * a;
+    const double gt = gn * c.tanRatio;
+    Vec3 ft = -St * xi - gt * vt;
+    const double ft2 = norm2(ft), fmax = c.mu * fn;
+    double slipPower = 0;
+    if (ft2 > fmax * fmax)
+    {
+        ft *= (ft2 > 0 ? fmax / std::sqrt(ft2) : 0.0);
+        xi = St > 0 ? (-1.0 / St) * ft : Vec3{};
+        slipPower = -dot(ft, vt);
+    }
+    else
+    {
+        dampPower += gt * norm2(vt);
+    }
+    if (o.dt > 0) s.shear = xi;
+
+    if (o.rolling && c.muRoll > 0)
+    {
+        Vec3 wr = g.omegaRel - dot(g.omegaRel, n) * n;
+        const double kr = 2.25 * Sn * c.muRoll * c.muRoll * g.Rstar * g.Rstar;
+        Vec3 mk = s.roll - dot(s.roll, n) * n;
+        mk -= (kr * o.dt) * wr;
+        const double mmax = c.muRoll * g.Rstar * fn, mk2 = norm2(mk);
+        Vec3 md;
+        if (mk2 > mmax * mmax)
+        {
+            mk *= mmax / std::sqrt(mk2);
+            slipPower -= dot(mk, wr);
+        }
+        else
+        {
+            const double cr = c.rollDamping * 2 * std::sqrt(g.Iroll * kr);
+            md = -cr * wr;
+            dampPower += cr * norm2(wr);
+        }
+        if (o.dt > 0) s.roll = mk;
+        r.mroll = mk + md;
+    }
+
+    r.force = fn * n + ft;
+    r.ft = ft;
+    r.a = a;
+    r.fn = fn;
+    r.dampPower = dampPower;
+    r.slipPower = slipPower;
+    return r;
+}
+
+// Elastic energy stored in a contact: 8/15 E* sqrt(R*) delta^2.5 + 1/2 S_t |xi|^2  [J].
+double contactElasticEnergy(const KernelCoefficients& c, double Rstar, double delta,
+                            const ContactState& s);
+
+} // namespace thermalDEM

@@ -1,0 +1,805 @@
+#include "dem/system.hpp"
+
+#include "dem/contact.hpp"
+#include "dem/hertz.hpp"
+
+#include "common/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <unordered_map>
+
+namespace thermalDEM {
+
+namespace {
+const double inf = std::numeric_limits<double>::infinity();
+
+// phi(z) = (1 - exp(-z))/z, the exact-integration weight of a linear relaxation over one step;
+// phi -> 1 for z -> 0 (explicit limit), phi ~ 1/z for z -> inf (relaxed state).
+inline double relaxWeight(double z)
+{
+    return z < 1e-8 ? 1 - 0.5 * z : -std::expm1(-z) / z;
+}
+
+std::string particleName(const Particles& p, std::size_t i)
+{
+    return "particle " + str(p.gid[i]);
+}
+}
+
+const Selector<TemperatureIntegrator>& temperatureIntegrators()
+{
+    static const Selector<TemperatureIntegrator> s(
+        "temperatureIntegrator",
+        {{"explicit", TemperatureIntegrator::explicitEuler},
+         {"exponential", TemperatureIntegrator::exponential}});
+    return s;
+}
+
+System::System(MaterialTable materials, DEMSettings settings)
+:
+    mats_(std::move(materials)), set_(std::move(settings))
+{
+    correction_ = conductionCorrections().select(set_.conductionCorrection);
+    tint_ = temperatureIntegrators().select(set_.temperatureIntegrator);
+}
+
+void System::log(const std::string& s) const
+{
+    if (set_.log) set_.log(s);
+    else std::clog << s << std::flush;
+}
+
+std::int64_t System::addParticle(const ParticleInit& q, bool ghost)
+{
+    if (q.material < 0 || q.material >= mats_.size())
+    {
+        throw InputError("particle " + str(q.gid), "material", str(q.material),
+                         "an index in [0, " + str(mats_.size()) + ")");
+    }
+    ParticleInit c = q;
+    if (c.gid < 0) c.gid = nextGid_;
+    nextGid_ = std::max(nextGid_, c.gid + 1);
+    const Material& m = mats_[c.material];
+    p_.add(c, m.rho, m.cp, ghost);
+    if (initialised_)
+    {
+        planeState_.resize(p_.size() * planes_.size());
+        rebuildLists();
+    }
+    return c.gid;
+}
+
+int System::addWall(const PlaneWall& w)
+{
+    PlaneWall c = w;
+    const double l = norm(c.normal);
+    if (!(l > 0) || !isFinite(c.point) || !std::isfinite(l))
+    {
+        throw InputError("wall " + c.name, "normal", str(c.normal.x) + " " + str(c.normal.y) + " "
+                         + str(c.normal.z), "a finite non-zero vector");
+    }
+    c.normal *= 1 / l;
+    planes_.push_back(c);
+    return int(planes_.size()) - 1;
+}
+
+int System::addWall(const TriangleWall& w)
+{
+    for (const auto& t : w.triangles)
+    {
+        for (int k : t)
+        {
+            if (k < 0 || k >= int(w.vertices.size()))
+            {
+                throw InputError("wall " + w.name, "triangle vertex", str(k),
+                                 "an index in [0, " + str(w.vertices.size()) + ")");
+            }
+        }
+    }
+    meshes_.push_back(w);
+    return int(meshes_.size()) - 1;
+}
+
+void System::setMeshVertices(int k, const std::vector<Vec3>& vertices)
+{
+    meshes_.at(k).vertices = vertices;
+    if (initialised_) rebuildTriangleCandidates();
+}
+
+void System::initialise()
+{
+    mats_.finalise();
+    const int nm = mats_.size();
+    pairKernel_.resize(nm * nm);
+    for (int a = 0; a < nm; ++a)
+    {
+        for (int b = 0; b < nm; ++b)
+        {
+            const PairCoefficients& c = mats_.pair(a, b);
+            pairKernel_[a * nm + b] = {KernelCoefficients::from(c),
+                2 * c.lambdaH * conductanceCorrection(correction_, c.Estar, c.EstarReal), c.e};
+        }
+    }
+    auto wallKernels = [&](int mat, bool rigid)
+    {
+        std::vector<PairKernel> k(nm);
+        for (int a = 0; a < nm; ++a)
+        {
+            const PairCoefficients c = mats_.wallPair(a, mat, rigid);
+            k[a] = {KernelCoefficients::from(c),
+                    2 * c.lambdaH * conductanceCorrection(correction_, c.Estar, c.EstarReal), c.e};
+        }
+        return k;
+    };
+    planeKernel_.clear();
+    for (const auto& w : planes_)
+    {
+        if (w.material < 0 || w.material >= nm)
+            throw InputError("wall " + w.name, "material", str(w.material), "a material index");
+        auto k = wallKernels(w.material, w.rigid);
+        planeKernel_.insert(planeKernel_.end(), k.begin(), k.end());
+    }
+    meshKernel_.clear();
+    for (const auto& w : meshes_)
+    {
+        if (w.material < 0 || w.material >= nm)
+            throw InputError("wall " + w.name, "material", str(w.material), "a material index");
+        auto k = wallKernels(w.material, w.rigid);
+        meshKernel_.insert(meshKernel_.end(), k.begin(), k.end());
+    }
+    validateParticles();
+    if (set_.skin <= 0)
+    {
+        double rmax = 0;
+        for (double r : p_.radius) rmax = std::max(rmax, r);
+        set_.skin = 0.1 * rmax;
+    }
+    anyRolling_ = false;
+    if (set_.rollingFriction)
+    {
+        for (const auto& k : pairKernel_) anyRolling_ |= k.k.muRoll > 0;
+        for (const auto& k : planeKernel_) anyRolling_ |= k.k.muRoll > 0;
+        for (const auto& k : meshKernel_) anyRolling_ |= k.k.muRoll > 0;
+    }
+    planeState_.assign(p_.size() * planes_.size(), ContactState());
+    rebuildLists();
+    validateOverlaps();
+    computeForces(0);
+    assessStability();
+    initialised_ = true;
+}
+
+void System::validateParticles() const
+{
+    for (std::size_t i = 0; i < p_.size(); ++i)
+    {
+        const std::string w = particleName(p_, i);
+        if (!(std::isfinite(p_.radius[i]) && p_.radius[i] > 0))
+            throw InputError(w, "radius", str(p_.radius[i]), "a finite value > 0 [m]");
+        auto vec = [&](const char* k, const Vec3& a)
+        {
+            if (!isFinite(a))
+                throw InputError(w, k, str(a.x) + " " + str(a.y) + " " + str(a.z), "finite values");
+        };
+        vec("position", p_.x[i]);
+        vec("velocity", p_.v[i]);
+        vec("angular velocity", p_.omega[i]);
+        if (!(std::isfinite(p_.T[i]) && p_.T[i] > 0))
+            throw InputError(w, "temperature", str(p_.T[i]), "a finite value > 0 [K]");
+        for (const auto& pl : planes_)
+        {
+            const double d = signedDistance(pl, p_.x[i]);
+            if (d < 0)
+                throw InputError(w, "position (outside wall " + pl.name + ")",
+                                 str(p_.x[i].x) + " " + str(p_.x[i].y) + " " + str(p_.x[i].z),
+                                 "a centre on the inner side of the wall (signed distance "
+                                 + str(d) + " m)");
+        }
+    }
+}
+
+void System::validateOverlaps() const
+{
+    const double lim = set_.maxInitialOverlap;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+    {
+        for (std::uint32_t e = nl_.start[i]; e < nl_.start[i + 1]; ++e)
+        {
+            const std::size_t k = nl_.j[e];
+            const double delta = p_.radius[i] + p_.radius[k] - norm(p_.x[i] - p_.x[k]);
+            const double frac = delta / std::min(p_.radius[i], p_.radius[k]);
+            if (frac > lim)
+                throw InputError(particleName(p_, i) + " and " + particleName(p_, k),
+                                 "initial overlap / smaller radius", str(frac),
+                                 "<= maxInitialOverlap = " + str(lim));
+        }
+        for (const auto& pl : planes_)
+        {
+            const double frac = (p_.radius[i] - signedDistance(pl, p_.x[i])) / p_.radius[i];
+            if (frac > lim)
+                throw InputError(particleName(p_, i) + " and wall " + pl.name,
+                                 "initial overlap / radius", str(frac),
+                                 "<= maxInitialOverlap = " + str(lim));
+        }
+    }
+}
+
+void System::assessStability()
+{
+    StabilityReport r;
+    r.dt = set_.dt;
+    if (!(std::isfinite(set_.dt) && set_.dt > 0))
+        throw InputError("DEM settings", "dt", str(set_.dt), "a finite value > 0 [s]");
+    const std::size_t n = p_.nOwned;
+    // Largest expected impact speed
+    double v = set_.maxImpactSpeed;
+    if (v <= 0)
+    {
+        const double g = norm(set_.gravity);
+        const Vec3 gh = g > 0 ? (1 / g) * set_.gravity : Vec3{};
+        double lo = inf, hi = -inf, vmax = 0, umax = 0, rmax = 0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            lo = std::min(lo, dot(p_.x[i], gh));
+            hi = std::max(hi, dot(p_.x[i], gh));
+            vmax = std::max(vmax, norm(p_.v[i]));
+            umax = std::max(umax, norm(p_.uFluid[i]));
+            rmax = std::max(rmax, p_.radius[i]);
+        }
+        const double H = n ? hi - lo + 2 * rmax : 0;
+        v = 2 * vmax + std::sqrt(2 * g * H) + umax;
+        if (!(v > 0)) v = 1e-3;
+    }
+    r.impactSpeed = v;
+    r.rayleigh = r.contactDuration = r.thermalExplicit = r.thermalConduction = inf;
+    r.dragRelaxation = inf;
+    const int nm = mats_.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Material& m = mats_[p_.material[i]];
+        const double R = p_.radius[i], mass = p_.mass[i];
+        r.rayleigh = std::min(r.rayleigh, rayleighTimeStep(R, m.rho, m.E, m.nu));
+        const double Es = pairKernel_[p_.material[i] * (nm + 1)].k.Estar;
+        r.contactDuration = std::min(r.contactDuration,
+                                     hertzContactDuration(0.5 * mass, Es, 0.5 * R, v));
+        for (std::size_t w = 0; w < planes_.size(); ++w)
+        {
+            const double Ew = planeKernel_[w * nm + p_.material[i]].k.Estar;
+            r.contactDuration = std::min(r.contactDuration, hertzContactDuration(mass, Ew, R, v));
+        }
+        for (std::size_t w = 0; w < meshes_.size(); ++w)
+        {
+            const double Ew = meshKernel_[w * nm + p_.material[i]].k.Estar;
+            r.contactDuration = std::min(r.contactDuration, hertzContactDuration(mass, Ew, R, v));
+        }
+        const double mc = 1 / p_.invHeatCapacity[i];
+        if (set_.conduction && sumH_[i] > 0)
+            r.thermalConduction = std::min(r.thermalConduction, mc / sumH_[i]);
+        if (sumH_[i] + p_.hS[i] > 0)
+            r.thermalExplicit = std::min(r.thermalExplicit, mc / (sumH_[i] + p_.hS[i]));
+        if (p_.beta[i] > 0) r.dragRelaxation = std::min(r.dragRelaxation, mass / p_.beta[i]);
+    }
+    const double dtR = set_.rayleighFraction * r.rayleigh;
+    const double dtC = r.contactDuration / set_.contactSteps;
+    r.dtMechanical = std::min(dtR, dtC);
+    r.dtThermal = tint_ == TemperatureIntegrator::explicitEuler ? r.thermalExplicit
+                                                                : r.thermalConduction;
+    const double dtLim = std::min(r.dtMechanical, r.dtThermal);
+    if (dtLim == dtR) r.limiting = "Rayleigh time step x rayleighFraction";
+    else if (dtLim == dtC) r.limiting = "Hertz contact time / contactSteps";
+    else r.limiting = "thermal limit of the " + set_.temperatureIntegrator + " integrator";
+    report_ = r;
+    log(r.text());
+
+    if (set_.dt > r.dtMechanical)
+    {
+        const std::string msg =
+            (dtR <= dtC ? "dt <= " + str(set_.rayleighFraction) + " x Rayleigh time step "
+                              + str(r.rayleigh) + " s = " + str(dtR) + " s"
+                        : "dt <= Hertz contact time " + str(r.contactDuration) + " s at impact speed "
+                              + str(v) + " m/s / contactSteps " + str(set_.contactSteps) + " = "
+                              + str(dtC) + " s")
+            + "; remedies: a smaller dt, a softer Young's modulus (contact time grows as "
+              "E^-2/5, use a conductionCorrection for heat), a smaller maxImpactSpeed if the "
+              "estimate " + str(v) + " m/s is pessimistic, or allowUnstableTimeStep";
+        if (!set_.allowUnstableTimeStep) throw InputError("DEM time step", "dt", str(set_.dt), msg);
+        log("Warning (allowUnstableTimeStep): dt = " + str(set_.dt) + " s exceeds " + msg + "\n");
+    }
+    if (set_.dt > r.dtThermal)
+    {
+        const std::string msg =
+            "dt <= " + str(r.dtThermal) + " s, the stability limit m c_p/(sum H + h S) of the "
+            + set_.temperatureIntegrator + " temperature integrator; remedies: "
+              "temperatureIntegrator exponential (convection exact), a smaller dt, or "
+              "allowUnstableTimeStep";
+        if (!set_.allowUnstableTimeStep) throw InputError("DEM time step", "dt", str(set_.dt), msg);
+        log("Warning (allowUnstableTimeStep): dt = " + str(set_.dt) + " s exceeds " + msg + "\n");
+    }
+}
+
+void System::rebuildLists()
+{
+    nl_.rebuild(p_, set_.skin);
+    rebuildTriangleCandidates();
+}
+
+void System::rebuildTriangleCandidates()
+{
+    // Old history by (particle gid, mesh, triangle).
+    std::unordered_map<std::int64_t, std::pair<std::uint32_t, std::uint32_t>> old;
+    for (std::size_t k = 0; k + 1 < triStart_.size(); ++k)
+    {
+        if (triStart_[k + 1] > triStart_[k]) old.emplace(triOwner_[k], std::make_pair(triStart_[k], triStart_[k + 1]));
+    }
+    std::vector<std::uint32_t> oMesh, oTri;
+    std::vector<ContactState> oState;
+    oMesh.swap(triMesh_);
+    oTri.swap(triIndex_);
+    oState.swap(triState_);
+    const std::size_t n = p_.nOwned;
+    triStart_.assign(meshes_.empty() ? 0 : n + 1, 0);
+    triOwner_.assign(p_.gid.begin(), p_.gid.begin() + (meshes_.empty() ? 0 : n));
+    if (meshes_.empty()) return;
+    // Brute force over triangles with a bounding-box reject: fine for walls of up to some
+    // thousands of triangles rebuilt every few hundred steps.
+    std::vector<Vec3> bmin, bmax;
+    std::vector<std::uint32_t> bm, bt;
+    for (std::size_t m = 0; m < meshes_.size(); ++m)
+    {
+        const auto& W = meshes_[m];
+        for (std::size_t t = 0; t < W.triangles.size(); ++t)
+        {
+            const Vec3& a = W.vertices[W.triangles[t][0]];
+            const Vec3& b = W.vertices[W.triangles[t][1]];
+            const Vec3& c = W.vertices[W.triangles[t][2]];
+            bmin.push_back({std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}), std::min({a.z, b.z, c.z})});
+            bmax.push_back({std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y}), std::max({a.z, b.z, c.z})});
+            bm.push_back(std::uint32_t(m));
+            bt.push_back(std::uint32_t(t));
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const double cut = p_.radius[i] + set_.skin;
+        const Vec3& x = p_.x[i];
+        std::uint32_t os = 0, oe = 0;
+        auto it = old.find(p_.gid[i]);
+        if (it != old.end()) { os = it->second.first; oe = it->second.second; }
+        for (std::size_t q = 0; q < bm.size(); ++q)
+        {
+            if (x.x < bmin[q].x - cut || x.x > bmax[q].x + cut || x.y < bmin[q].y - cut
+                || x.y > bmax[q].y + cut || x.z < bmin[q].z - cut || x.z > bmax[q].z + cut)
+                continue;
+            const auto& W = meshes_[bm[q]];
+            const auto& T = W.triangles[bt[q]];
+            const Vec3 cp = closestPointOnTriangle(x, W.vertices[T[0]], W.vertices[T[1]],
+                                                   W.vertices[T[2]]);
+            if (norm2(x - cp) >= cut * cut) continue;
+            triMesh_.push_back(bm[q]);
+            triIndex_.push_back(bt[q]);
+            ContactState st;
+            for (std::uint32_t o = os; o < oe; ++o)
+            {
+                if (oMesh[o] == bm[q] && oTri[o] == bt[q]) { st = oState[o]; break; }
+            }
+            triState_.push_back(st);
+        }
+        triStart_[i + 1] = std::uint32_t(triMesh_.size());
+    }
+}
+
+void System::computeForces(double dtHist)
+{
+    const std::size_t n = p_.size();
+    sumH_.assign(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        p_.f[i] = p_.fExt[i];
+        p_.torque[i] = Vec3{};
+        p_.Q[i] = p_.qExt[i];
+    }
+    pairForces(dtHist);
+    planeForces(dtHist);
+    triangleForces(dtHist);
+}
+
+void System::checkRelease(ContactState& s, double vn, double e, const std::string& what)
+{
+    // vn > 0: separating speed at release; s.vn0: approach speed at first touch.
+    const double floor = 1e-3 * report_.impactSpeed;
+    if (s.vn0 > 1e-299 && vn > floor)
+    {
+        const double ratio = vn / (e * s.vn0);
+        if (ratio > 1 + set_.energyGainTolerance)
+        {
+            ++diag_.energyGainContacts;
+            if (ratio > diag_.worstReboundRatio)
+            {
+                diag_.worstReboundRatio = ratio;
+                diag_.lastWarning = what + " released at " + str(vn) + " m/s after arriving at "
+                    + str(s.vn0) + " m/s (e = " + str(e) + "): the contact created energy; "
+                    "the time step is too large for this contact";
+            }
+        }
+    }
+    s = ContactState();
+}
+
+void System::pairForces(double dtHist)
+{
+    const std::size_t n = p_.size();
+    const int nm = mats_.size();
+    const Vec3* x = p_.x.data();
+    const Vec3* v = p_.v.data();
+    const Vec3* w = p_.omega.data();
+    const double* rad = p_.radius.data();
+    const double* mass = p_.mass.data();
+    const int* mat = p_.material.data();
+    const double* T = p_.T.data();
+    Vec3* f = p_.f.data();
+    Vec3* tq = p_.torque.data();
+    double* Q = p_.Q.data();
+    double* sumH = sumH_.data();
+    const std::uint32_t* start = nl_.start.data();
+    const std::uint32_t* jl = nl_.j.data();
+    ContactState* state = nl_.state.data();
+    const bool conduct = set_.conduction;
+    const bool heatImpact = set_.impactHeating, heatFriction = set_.frictionalHeating;
+    const KernelOptions opt{dtHist, anyRolling_};
+    double dissipated = 0, impactHeat = 0, frictionHeat = 0;
+
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Vec3 xi = x[i], vi = v[i], wi = w[i];
+        const double ri = rad[i], mi = mass[i], Ti = T[i];
+        const PairKernel* rowK = &pairKernel_[mat[i] * nm];
+        Vec3 fi{}, ti{};
+        double qi = 0, hi = 0;
+        for (std::uint32_t e = start[i]; e < start[i + 1]; ++e)
+        {
+            const std::uint32_t k = jl[e];
+            const Vec3 d = xi - x[k];
+            const double r2 = norm2(d);
+            const double rk = rad[k];
+            const double R = ri + rk;
+            ContactState& s = state[e];
+            if (r2 >= R * R)
+            {
+                if (s.vn0 != 0)
+                {
+                    const Vec3 nn = (1 / std::sqrt(r2)) * d;
+                    checkRelease(s, dot(vi - v[k], nn), rowK[mat[k]].e,
+                                 particleName(p_, i) + "-" + particleName(p_, k) + " contact");
+                }
+                continue;
+            }
+            const double dist = std::sqrt(r2);
+            const PairKernel& K = rowK[mat[k]];
+            ContactGeometry g;
+            g.n = (1 / dist) * d;
+            g.delta = R - dist;
+            g.Rstar = ri * rk / R;
+            const double mk = mass[k];
+            g.mstar = mi * mk / (mi + mk);
+            g.vc = vi - v[k] - cross(ri * wi + rk * w[k], g.n);
+            if (opt.rolling)
+            {
+                g.omegaRel = wi - w[k];
+                const double Ii = 1.4 * mi * ri * ri, Ik = 1.4 * mk * rk * rk;
+                g.Iroll = Ii * Ik / (Ii + Ik);
+            }
+            const ContactResult c = hertzMindlin(g, K.k, s, opt);
+            fi += c.force;
+            f[k] -= c.force;
+            const Vec3 tt = cross(g.n, c.ft);
+            ti -= ri * tt;
+            tq[k] -= rk * tt;
+            if (opt.rolling)
+            {
+                ti += c.mroll;
+                tq[k] -= c.mroll;
+            }
+            if (conduct)
+            {
+                const double H = K.cond * c.a;
+                const double q = H * (T[k] - Ti);
+                qi += q;
+                Q[k] -= q;
+                hi += H;
+                sumH[k] += H;
+            }
+            if (dtHist > 0)
+            {
+                dissipated += (c.dampPower + c.slipPower) * dtHist;
+                double heat = 0;
+                if (heatImpact) { heat += c.dampPower; impactHeat += c.dampPower * dtHist; }
+                if (heatFriction) { heat += c.slipPower; frictionHeat += c.slipPower * dtHist; }
+                qi += 0.5 * heat;       // shared equally by the two bodies
+                Q[k] += 0.5 * heat;
+            }
+        }
+        f[i] += fi;
+        tq[i] += ti;
+        Q[i] += qi;
+        sumH[i] += hi;
+    }
+    dissipated_ += dissipated;
+    impactHeat_ += impactHeat;
+    frictionHeat_ += frictionHeat;
+}
+
+void System::planeForces(double dtHist)
+{
+    const std::size_t n = p_.nOwned, np = planes_.size();
+    if (np == 0) return;
+    const int nm = mats_.size();
+    const KernelOptions opt{dtHist, anyRolling_};
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const double ri = p_.radius[i];
+        for (std::size_t wl = 0; wl < np; ++wl)
+        {
+            const PlaneWall& W = planes_[wl];
+            const double dist = signedDistance(W, p_.x[i]);
+            ContactState& s = planeState_[i * np + wl];
+            const PairKernel& K = planeKernel_[wl * nm + p_.material[i]];
+            if (dist >= ri)
+            {
+                if (s.vn0 != 0)
+                    checkRelease(s, dot(p_.v[i], W.normal), K.e,
+                                 particleName(p_, i) + "-wall " + W.name + " contact");
+                continue;
+            }
+            wallContact(i, W.normal, ri - dist, K, s, opt, W.thermal, dtHist);
+        }
+    }
+}
+
+void System::wallContact(std::size_t i, const Vec3& n, double delta, const PairKernel& K,
+                         ContactState& s, const KernelOptions& opt, const WallThermal& th,
+                         double dtHist)
+{
+    const double ri = p_.radius[i], mi = p_.mass[i];
+    ContactGeometry g;
+    g.n = n;
+    g.delta = delta;
+    g.Rstar = ri;
+    g.mstar = mi;
+    g.vc = p_.v[i] - cross(ri * p_.omega[i], n);
+    g.omegaRel = p_.omega[i];
+    g.Iroll = 1.4 * mi * ri * ri;
+    const ContactResult c = hertzMindlin(g, K.k, s, opt);
+    p_.f[i] += c.force;
+    p_.torque[i] += c.mroll - ri * cross(n, c.ft);
+    if (set_.conduction && !th.adiabatic)
+    {
+        const double H = K.cond * c.a;
+        const double q = H * (th.T - p_.T[i]);
+        p_.Q[i] += q;
+        sumH_[i] += H;
+        if (dtHist > 0) wallHeat_ += q * dtHist;
+    }
+    if (dtHist > 0)
+    {
+        dissipated_ += (c.dampPower + c.slipPower) * dtHist;
+        double heat = 0;
+        if (set_.impactHeating) { heat += c.dampPower; impactHeat_ += c.dampPower * dtHist; }
+        if (set_.frictionalHeating) { heat += c.slipPower; frictionHeat_ += c.slipPower * dtHist; }
+        p_.Q[i] += 0.5 * heat;                 // the wall keeps the other half
+        wallHeat_ -= 0.5 * heat * dtHist;      // ... counted as heat the particles gave the wall
+    }
+}
+
+void System::triangleForces(double dtHist)
+{
+    if (meshes_.empty()) return;
+    const std::size_t n = p_.nOwned;
+    const int nm = mats_.size();
+    const KernelOptions opt{dtHist, anyRolling_};
+    struct Touch { double dist; Vec3 cp; std::uint32_t e; };
+    std::vector<Touch> touch;
+    std::vector<std::pair<Vec3, Vec3>> accepted;    // (contact point, normal)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const double ri = p_.radius[i];
+        const Vec3 x = p_.x[i];
+        touch.clear();
+        for (std::uint32_t e = triStart_[i]; e < triStart_[i + 1]; ++e)
+        {
+            const auto& W = meshes_[triMesh_[e]];
+            const auto& T = W.triangles[triIndex_[e]];
+            const Vec3 cp = closestPointOnTriangle(x, W.vertices[T[0]], W.vertices[T[1]],
+                                                   W.vertices[T[2]]);
+            const double d2 = norm2(x - cp);
+            if (d2 >= ri * ri || d2 == 0)
+            {
+                ContactState& s = triState_[e];
+                if (s.vn0 != 0)
+                {
+                    const Vec3 nn = d2 > 0 ? (1 / std::sqrt(d2)) * (x - cp) : Vec3{};
+                    checkRelease(s, dot(p_.v[i], nn), meshKernel_[triMesh_[e] * nm + p_.material[i]].e,
+                                 particleName(p_, i) + "-wall " + W.name + " contact");
+                }
+                continue;
+            }
+            touch.push_back({std::sqrt(d2), cp, e});
+        }
+        if (touch.empty()) continue;
+        // Nearest first; a point that is not in front of an accepted contact plane is the same
+        // contact seen from a neighbouring triangle (shared edge or vertex, flat or convex) and
+        // is skipped; concave corners give two contacts, as they should.
+        std::sort(touch.begin(), touch.end(), [](const Touch& a, const Touch& b) { return a.dist < b.dist; });
+        accepted.clear();
+        for (const Touch& t : touch)
+        {
+            const Vec3 nrm = (1 / t.dist) * (x - t.cp);
+            bool shadowed = false;
+            for (const auto& a : accepted) shadowed |= dot(t.cp - a.first, a.second) <= 1e-9 * ri;
+            ContactState& s = triState_[t.e];
+            if (shadowed)
+            {
+                s = ContactState();
+                continue;
+            }
+            accepted.push_back({t.cp, nrm});
+            const auto& W = meshes_[triMesh_[t.e]];
+            wallContact(i, nrm, ri - t.dist, meshKernel_[triMesh_[t.e] * nm + p_.material[i]], s,
+                        opt, W.thermal, dtHist);
+        }
+    }
+}
+
+void System::kick(double h)
+{
+    const std::size_t n = p_.nOwned;
+    const Vec3 g = set_.gravity;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const double im = p_.invMass[i];
+        const Vec3 a = im * p_.f[i] + g;
+        const double b = p_.beta[i];
+        if (b == 0)
+        {
+            p_.v[i] += h * a;
+        }
+        else
+        {
+            // dv/dt = a + k (u_f - v), k = beta/m, integrated exactly over h with a frozen.
+            const double k = b * im;
+            const Vec3 dv = (h * relaxWeight(k * h)) * (a + k * (p_.uFluid[i] - p_.v[i]));
+            p_.v[i] += dv;
+            p_.fluidImpulse[i] += p_.mass[i] * dv - h * (p_.f[i] + p_.mass[i] * g);
+        }
+        p_.omega[i] += (h * p_.invInertia[i]) * p_.torque[i];
+    }
+}
+
+void System::drift(double dt)
+{
+    const std::size_t n = p_.nOwned;
+    for (std::size_t i = 0; i < n; ++i) p_.x[i] += dt * p_.v[i];
+}
+
+void System::advanceTemperature(double dt)
+{
+    const std::size_t n = p_.nOwned;
+    if (tint_ == TemperatureIntegrator::explicitEuler)
+    {
+        // seed eq. 14: T += dt/(m c) (sum H (T_j - T_i) + hS (T_f - T_i) + other heat rates)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const double qc = p_.hS[i] * (p_.TFluid[i] - p_.T[i]);
+            p_.T[i] += dt * p_.invHeatCapacity[i] * (p_.Q[i] + qc);
+            p_.fluidHeat[i] += dt * qc;
+        }
+    }
+    else
+    {
+        // m c dT/dt = Q + hS (T_f - T): exact for the linear convective relaxation, Q frozen.
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const double ic = p_.invHeatCapacity[i];
+            const double gr = p_.hS[i] * ic;
+            const double dT = dt * relaxWeight(gr * dt) * (p_.Q[i] * ic + gr * (p_.TFluid[i] - p_.T[i]));
+            p_.T[i] += dT;
+            p_.fluidHeat[i] += dT / ic - dt * p_.Q[i];
+        }
+    }
+}
+
+void System::step()
+{
+    if (!initialised_) initialise();
+    const double dt = set_.dt;
+    kick(0.5 * dt);
+    drift(dt);
+    if (nl_.needsRebuild(p_)) rebuildLists();
+    computeForces(dt);
+    kick(0.5 * dt);
+    advanceTemperature(dt);
+    time_ += dt;
+    ++steps_;
+}
+
+void System::run(long n)
+{
+    for (long k = 0; k < n; ++k) step();
+}
+
+void System::resetExchange()
+{
+    std::fill(p_.fluidImpulse.begin(), p_.fluidImpulse.end(), Vec3{});
+    std::fill(p_.fluidHeat.begin(), p_.fluidHeat.end(), 0.0);
+}
+
+EnergyBudget System::energy() const
+{
+    EnergyBudget E;
+    const std::size_t n = p_.nOwned;
+    const int nm = mats_.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        E.kinetic += 0.5 * p_.mass[i] * norm2(p_.v[i]);
+        E.rotational += 0.5 / p_.invInertia[i] * norm2(p_.omega[i]);
+        E.gravity -= p_.mass[i] * dot(set_.gravity, p_.x[i]);
+        E.heat += p_.T[i] / p_.invHeatCapacity[i];
+    }
+    for (std::size_t i = 0; i < p_.size() && !nl_.start.empty(); ++i)
+    {
+        for (std::uint32_t e = nl_.start[i]; e < nl_.start[i + 1]; ++e)
+        {
+            const std::size_t k = nl_.j[e];
+            const double R = p_.radius[i] + p_.radius[k];
+            const double delta = R - norm(p_.x[i] - p_.x[k]);
+            E.elastic += contactElasticEnergy(pairKernel_[p_.material[i] * nm + p_.material[k]].k,
+                                              p_.radius[i] * p_.radius[k] / R, delta, nl_.state[e]);
+        }
+    }
+    for (std::size_t i = 0; i < n && !planeState_.empty(); ++i)
+    {
+        for (std::size_t w = 0; w < planes_.size(); ++w)
+        {
+            const double delta = p_.radius[i] - signedDistance(planes_[w], p_.x[i]);
+            E.elastic += contactElasticEnergy(planeKernel_[w * nm + p_.material[i]].k,
+                                              p_.radius[i], delta, planeState_[i * planes_.size() + w]);
+        }
+    }
+    E.dissipated = dissipated_;
+    E.frictionHeat = frictionHeat_;
+    E.impactHeat = impactHeat_;
+    E.wallHeat = wallHeat_;
+    return E;
+}
+
+void System::sortSpatially()
+{
+    std::vector<std::uint32_t> cells = nl_.cellOrder(p_, set_.skin);
+    std::vector<std::size_t> order;
+    order.reserve(p_.size());
+    for (std::uint32_t k : cells) if (k < p_.nOwned) order.push_back(k);
+    for (std::uint32_t k : cells) if (k >= p_.nOwned) order.push_back(k);
+    p_.permute(order);
+    const std::size_t np = planes_.size();
+    if (np)
+    {
+        std::vector<ContactState> s(planeState_.size());
+        for (std::size_t k = 0; k < order.size(); ++k)
+            for (std::size_t w = 0; w < np; ++w) s[k * np + w] = planeState_[order[k] * np + w];
+        planeState_.swap(s);
+    }
+    std::vector<double> h(sumH_.size());
+    for (std::size_t k = 0; k < order.size() && k < h.size(); ++k) h[k] = sumH_[order[k]];
+    sumH_.swap(h);
+    rebuildLists();
+}
+
+long System::indexOf(std::int64_t gid) const
+{
+    for (std::size_t i = 0; i < p_.size(); ++i) if (p_.gid[i] == gid) return long(i);
+    return -1;
+}
+
+} // namespace thermalDEM
