@@ -10,9 +10,12 @@ if(NOT CMAKE_BUILD_TYPE)
     set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-option(THERMALDEM_NATIVE "Tune for this machine's CPU (-march=native)" ON)
+# -march=native goes on the library, tests and benchmarks, not on the OpenFOAM solver, whose
+# inlined templates must round exactly as Debian's generic x86-64 libraries do.
+option(THERMALDEM_NATIVE "Tune libthermalDEM for this machine's CPU (-march=native)" ON)
+set(THERMALDEM_ARCH_FLAGS "")
 if(THERMALDEM_NATIVE)
-    add_compile_options(-march=native)
+    set(THERMALDEM_ARCH_FLAGS -march=native)
 endif()
 option(THERMALDEM_SOLVER "Build the OpenFOAM solver (needs FOAM_SRC)" ON)
 

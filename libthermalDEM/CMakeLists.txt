@@ -6,7 +6,7 @@ include(exchange/sources.cmake)
 
 add_library(thermalDEM STATIC ${THERMALDEM_SOURCES})
 target_include_directories(thermalDEM PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(thermalDEM PRIVATE -Wall -Wextra)
+target_compile_options(thermalDEM PRIVATE -Wall -Wextra ${THERMALDEM_ARCH_FLAGS})
 if(TARGET Eigen3::Eigen)
     target_link_libraries(thermalDEM PUBLIC Eigen3::Eigen)
 endif()

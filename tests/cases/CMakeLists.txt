@@ -1,1 +1,22 @@
 # Case-level tests: run the solver on small cases and check physical numbers.
+if(NOT THERMALDEM_SOLVER)
+    return()
+endif()
+
+# thermalDEM_add_case_test(name PROCS n COMMAND script args...)
+function(thermalDEM_add_case_test name)
+    cmake_parse_arguments(T "" "PROCS" "COMMAND" ${ARGN})
+    if(NOT T_PROCS)
+        set(T_PROCS 1)
+    endif()
+    add_test(NAME ${name} COMMAND ${T_COMMAND})
+    set_tests_properties(${name} PROPERTIES PROCESSORS ${T_PROCS} TIMEOUT 1200
+        ENVIRONMENT "THERMALDEM_BUILD=${PROJECT_BINARY_DIR}")
+endfunction()
+
+set(cases ${CMAKE_CURRENT_SOURCE_DIR})
+set(work ${CMAKE_CURRENT_BINARY_DIR})
+thermalDEM_add_case_test(pimpleEquivalence.serial
+    COMMAND ${cases}/pimpleEquivalence.sh serial ${work}/pimpleEquivalence.serial)
+thermalDEM_add_case_test(pimpleEquivalence.parallel PROCS 2
+    COMMAND ${cases}/pimpleEquivalence.sh parallel ${work}/pimpleEquivalence.parallel)
