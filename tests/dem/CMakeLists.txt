@@ -1,1 +1,2 @@
 # DEM engine tests (issue: DEM engine)
+thermalDEM_add_test(test_dem_chungOoi test_chungOoi.cpp)
