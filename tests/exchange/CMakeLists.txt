@@ -2,3 +2,4 @@
 thermalDEM_add_test(test_exchange_drag test_drag.cpp)
 thermalDEM_add_test(test_exchange_convection test_convection.cpp)
 thermalDEM_add_test(test_exchange_revVoidFraction test_revVoidFraction.cpp)
+thermalDEM_add_test(test_exchange_cellVoidFraction test_cellVoidFraction.cpp)
