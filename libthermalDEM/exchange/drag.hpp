@@ -7,9 +7,10 @@
 // so that the particle update (DEM side) and the fluid momentum equation (solver side) can both
 // treat the drag semi-implicitly: beta depends on the slip only through C_D(Re_p).
 //
-// Velocity convention (checked against the seed's eqs. 7-8 and Di Felice 1994, whose form
-// eq. 7 is): u_f is the INTERSTITIAL (intrinsic phase-averaged) fluid velocity, u_p the particle
-// velocity, eps the local void fraction; eps u_f is the superficial velocity. Hence
+// Velocity convention (the seed's text only calls u_f "the velocity of the fluid"; the form of
+// its eqs. 7-8, which is Di Felice's 1994 form, decides): u_f is the INTERSTITIAL (intrinsic
+// phase-averaged) fluid velocity, u_p the particle velocity, eps the local void fraction;
+// eps u_f is the superficial velocity. Hence
 //   - eps^2 |u_f - u_p| (u_f - u_p) in eq. 7 is |eps (u_f - u_p)| eps (u_f - u_p), the superficial
 //     slip squared; reading u_f as superficial would double-count eps (the two readings differ by
 //     eps^2 in F and by eps in Re_p);
