@@ -214,6 +214,9 @@ int main(int argc, char** argv)
 
     std::printf("particles: %ld, steps: %ld, wall time of the steps: %.3f s, neighbour builds: %ld\n",
                 long(n), o.steps, sec, sys.neighbours().builds);
+    long touching = 0;
+    touching = sys.neighbours().touching();
+    std::printf("neighbour-list pairs: %zu, touching: %ld\n", sys.neighbours().j.size(), touching);
     std::printf("kinetic energy: %.4e J -> %.4e J; heat sum m c T: %.10e J -> %.10e J\n",
                 e0.kinetic, e1.kinetic, e0.heat, e1.heat);
     std::printf("thermalDEM particle-steps/s: %.4g\n", rate);

@@ -16,11 +16,11 @@ KernelCoefficients KernelCoefficients::from(const PairCoefficients& p)
 }
 
 double contactElasticEnergy(const KernelCoefficients& c, double Rstar, double delta,
-                            const ContactState& s)
+                            const Vec3& shear)
 {
     if (delta <= 0) return 0;
     const double a = std::sqrt(Rstar * delta);
-    return 8.0 / 15.0 * c.Estar * a * delta * delta + 0.5 * 8 * c.Gstar * a * norm2(s.shear);
+    return 8.0 / 15.0 * c.Estar * a * delta * delta + 0.5 * 8 * c.Gstar * a * norm2(shear);
 }
 
 } // namespace thermalDEM

@@ -56,8 +56,10 @@ struct KernelCoefficients
     static KernelCoefficients from(const PairCoefficients& c);
 };
 
-inline ContactResult hertzMindlin(const ContactGeometry& g, const KernelCoefficients& c,
-                                  ContactState& s, const KernelOptions& o)
+// History in three references (flat arrays in the neighbour list, or a ContactState of a wall).
+__attribute__((always_inline)) inline ContactResult
+hertzMindlin(const ContactGeometry& g, const KernelCoefficients& c, Vec3& shear, Vec3& roll,
+             double& vn0, const KernelOptions& o)
 {
     ContactResult r;
     const Vec3& n = g.n;
@@ -73,11 +75,11 @@ inline ContactResult hertzMindlin(const ContactGeometry& g, const KernelCoeffici
         fn = 0;
         dampPower = fel * vn;       // all of the elastic force is cancelled
     }
-    if (s.vn0 == 0) s.vn0 = vn < 0 ? -vn : 1e-300;         // first touch: approach speed
+    if (vn0 == 0) vn0 = vn < 0 ? -vn : 1e-300;         // first touch: approach speed
 
     // Tangential spring, rotated into the current tangent plane.
     const Vec3 vt = g.vc - vn * n;
-    Vec3 xi = s.shear;
+    Vec3 xi = shear;
     const double xi2 = norm2(xi);
     if (xi2 > 0)
     {
@@ -101,13 +103,13 @@ inline ContactResult hertzMindlin(const ContactGeometry& g, const KernelCoeffici
     {
         dampPower += gt * norm2(vt);
     }
-    if (o.dt > 0) s.shear = xi;
+    if (o.dt > 0) shear = xi;
 
     if (o.rolling && c.muRoll > 0)
     {
         Vec3 wr = g.omegaRel - dot(g.omegaRel, n) * n;
         const double kr = 2.25 * Sn * c.muRoll * c.muRoll * g.Rstar * g.Rstar;
-        Vec3 mk = s.roll - dot(s.roll, n) * n;
+        Vec3 mk = roll - dot(roll, n) * n;
         mk -= (kr * o.dt) * wr;
         const double mmax = c.muRoll * g.Rstar * fn, mk2 = norm2(mk);
         Vec3 md;
@@ -122,7 +124,7 @@ inline ContactResult hertzMindlin(const ContactGeometry& g, const KernelCoeffici
             md = -cr * wr;
             dampPower += cr * norm2(wr);
         }
-        if (o.dt > 0) s.roll = mk;
+        if (o.dt > 0) roll = mk;
         r.mroll = mk + md;
     }
 
@@ -137,6 +139,6 @@ inline ContactResult hertzMindlin(const ContactGeometry& g, const KernelCoeffici
 
 // Elastic energy stored in a contact: 8/15 E* sqrt(R*) delta^2.5 + 1/2 S_t |xi|^2  [J].
 double contactElasticEnergy(const KernelCoefficients& c, double Rstar, double delta,
-                            const ContactState& s);
+                            const Vec3& shear);
 
 } // namespace thermalDEM

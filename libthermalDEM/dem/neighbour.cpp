@@ -20,31 +20,57 @@ bool NeighbourList::needsRebuild(const Particles& p) const
     return move;
 }
 
-void NeighbourList::rebuild(const Particles& p, double skinIn)
+namespace {
+
+// gid -> old list index; a dense table when gids are compact, a hash map otherwise.
+class GidIndex
+{
+public:
+    explicit GidIndex(const std::vector<std::int64_t>& gids)
+    {
+        std::int64_t mx = -1;
+        for (auto g : gids) mx = std::max(mx, g);
+        dense_ = mx < 4 * std::int64_t(gids.size()) + 1024;
+        if (dense_)
+        {
+            table_.assign(std::size_t(mx + 1), -1);
+            for (std::size_t k = 0; k < gids.size(); ++k) if (gids[k] >= 0) table_[gids[k]] = long(k);
+        }
+        else
+        {
+            map_.reserve(2 * gids.size());
+            for (std::size_t k = 0; k < gids.size(); ++k) map_.emplace(gids[k], long(k));
+        }
+    }
+    long find(std::int64_t g) const
+    {
+        if (dense_) return g >= 0 && g < std::int64_t(table_.size()) ? table_[g] : -1;
+        auto it = map_.find(g);
+        return it == map_.end() ? -1 : it->second;
+    }
+private:
+    bool dense_ = true;
+    std::vector<long> table_;
+    std::unordered_map<std::int64_t, long> map_;
+};
+
+} // namespace
+
+void NeighbourList::rebuild(const Particles& p, double skinIn, bool withRolling)
 {
     skin = skinIn;
     const std::size_t n = p.size();
     ++builds;
 
-    // Old history by owner gid (storage order may have changed since the last build).
-    std::unordered_map<std::int64_t, std::uint32_t> oldSeg;
-    std::vector<std::int64_t> oldOwner;
-    const bool hadHistory = !start.empty();
-    if (hadHistory)
-    {
-        oldSeg.reserve(2 * ownerGid_.size());
-        for (std::size_t k = 0; k + 1 < start.size(); ++k)
-        {
-            if (start[k + 1] > start[k]) oldSeg.emplace(ownerGid_[k], std::uint32_t(k));
-        }
-    }
-    std::vector<std::uint32_t> oldStart;
-    std::vector<std::int64_t> oldGid;
-    std::vector<ContactState> oldState;
+    std::vector<std::uint32_t> oldStart, oldJ;
+    std::vector<Vec3> oldShear, oldRoll;
+    std::vector<double> oldVn0;
     oldStart.swap(start);
-    oldGid.swap(partnerGid);
-    oldState.swap(state);
-    j.clear();
+    oldJ.swap(j);
+    oldShear.swap(shear);
+    oldVn0.swap(vn0);
+    oldRoll.swap(roll);
+    const GidIndex oldIndex(gidBuild_);
 
     // Grid: cells at least the largest cut-off wide.
     double rmax = 0;
@@ -56,15 +82,16 @@ void NeighbourList::rebuild(const Particles& p, double skinIn)
         hi = {std::max(hi.x, p.x[i].x), std::max(hi.y, p.x[i].y), std::max(hi.z, p.x[i].z)};
     }
     const double cell = std::max(2 * rmax + skin, 1e-300);
-    auto dim = [&](double a, double b) { return std::max(1L, long((b - a) / cell) + 1); };
+    auto dim = [&](double a, double b) { return std::max(1L, long((b - a) / cell)); };
     long nx = n ? dim(lo.x, hi.x) : 1, ny = n ? dim(lo.y, hi.y) : 1, nz = n ? dim(lo.z, hi.z) : 1;
     while (double(nx) * ny * nz > 8.0 * n + 64)   // sparse clouds: coarser grid, same result
     {
         nx = (nx + 1) / 2; ny = (ny + 1) / 2; nz = (nz + 1) / 2;
     }
-    const double cx = nx > 1 ? (hi.x - lo.x) / (nx - 1e-9) : 1e300;
-    const double cy = ny > 1 ? (hi.y - lo.y) / (ny - 1e-9) : 1e300;
-    const double cz = nz > 1 ? (hi.z - lo.z) / (nz - 1e-9) : 1e300;
+    // cell widths >= cell (the count was rounded down)
+    const double cx = (hi.x - lo.x) / nx * (1 + 1e-12) + 1e-300;
+    const double cy = (hi.y - lo.y) / ny * (1 + 1e-12) + 1e-300;
+    const double cz = (hi.z - lo.z) / nz * (1 + 1e-12) + 1e-300;
     auto cellIx = [&](double a, double l, double c, long m)
     { return std::min(m - 1, std::max(0L, long((a - l) / c))); };
     cellOf_.resize(n);
@@ -85,12 +112,15 @@ void NeighbourList::rebuild(const Particles& p, double skinIn)
 
     // Half list: pair kept on the particle with the smaller gid; ghost-ghost pairs dropped.
     start.assign(n + 1, 0);
-    j.reserve(oldGid.size() + n);
-    partnerGid.clear();
-    partnerGid.reserve(oldGid.size() + n);
-    state.clear();
-    state.reserve(oldGid.size() + n);
-    ownerGid_.assign(p.gid.begin(), p.gid.end());
+    const std::size_t guess = oldJ.size() + n;
+    j.clear();
+    j.reserve(guess);
+    shear.clear();
+    shear.reserve(guess);
+    vn0.clear();
+    vn0.reserve(guess);
+    roll.clear();
+    if (withRolling) roll.reserve(guess);
     for (std::size_t i = 0; i < n; ++i)
     {
         const long c = cellOf_[i];
@@ -98,27 +128,19 @@ void NeighbourList::rebuild(const Particles& p, double skinIn)
         const std::int64_t gi = p.gid[i];
         const bool ghostI = i >= p.nOwned;
         const std::size_t first = j.size();
-        for (long dz = -1; dz <= 1; ++dz)
+        for (long z = std::max(0L, iz - 1); z <= std::min(nz - 1, iz + 1); ++z)
         {
-            const long z = iz + dz;
-            if (z < 0 || z >= nz) continue;
-            for (long dy = -1; dy <= 1; ++dy)
+            for (long y = std::max(0L, iy - 1); y <= std::min(ny - 1, iy + 1); ++y)
             {
-                const long y = iy + dy;
-                if (y < 0 || y >= ny) continue;
-                for (long dx = -1; dx <= 1; ++dx)
+                const long row = (z * ny + y) * nx;
+                const long c0 = row + std::max(0L, ix - 1), c1 = row + std::min(nx - 1, ix + 1);
+                for (std::uint32_t s = cellStart_[c0]; s < cellStart_[c1 + 1]; ++s)
                 {
-                    const long xx = ix + dx;
-                    if (xx < 0 || xx >= nx) continue;
-                    const long cc = (z * ny + y) * nx + xx;
-                    for (std::uint32_t s = cellStart_[cc]; s < cellStart_[cc + 1]; ++s)
-                    {
-                        const std::uint32_t k = sorted_[s];
-                        if (p.gid[k] <= gi) continue;
-                        if (ghostI && k >= p.nOwned) continue;
-                        const double cut = p.radius[i] + p.radius[k] + skin;
-                        if (norm2(p.x[k] - p.x[i]) < cut * cut) j.push_back(k);
-                    }
+                    const std::uint32_t k = sorted_[s];
+                    if (p.gid[k] <= gi) continue;
+                    if (ghostI && k >= p.nOwned) continue;
+                    const double cut = p.radius[i] + p.radius[k] + skin;
+                    if (norm2(p.x[k] - p.x[i]) < cut * cut) j.push_back(k);
                 }
             }
         }
@@ -127,33 +149,61 @@ void NeighbourList::rebuild(const Particles& p, double skinIn)
                   [&p](std::uint32_t a, std::uint32_t b) { return p.gid[a] < p.gid[b]; });
         // Carry history over from the old segment of the same owner.
         std::uint32_t os = 0, oe = 0;
-        if (hadHistory)
-        {
-            auto it = oldSeg.find(gi);
-            if (it != oldSeg.end()) { os = oldStart[it->second]; oe = oldStart[it->second + 1]; }
-        }
+        const long o = oldIndex.find(gi);
+        if (o >= 0 && std::size_t(o) + 1 < oldStart.size()) { os = oldStart[o]; oe = oldStart[o + 1]; }
         for (std::size_t e = first; e < j.size(); ++e)
         {
             const std::int64_t g = p.gid[j[e]];
-            partnerGid.push_back(g);
-            ContactState st;
+            long hit = -1;
             for (std::uint32_t q = os; q < oe; ++q)
             {
-                if (oldGid[q] == g) { st = oldState[q]; break; }
+                if (gidBuild_[oldJ[q]] == g) { hit = q; break; }
             }
-            state.push_back(st);
+            const bool had = hit >= 0 && oldVn0[hit] != 0;
+            shear.push_back(had ? oldShear[hit] : Vec3{});
+            vn0.push_back(had ? oldVn0[hit] : 0.0);
+            if (withRolling) roll.push_back(had && !oldRoll.empty() ? oldRoll[hit] : Vec3{});
         }
         start[i + 1] = std::uint32_t(j.size());
     }
     xBuild_.assign(p.x.begin(), p.x.end());
+    gidBuild_.assign(p.gid.begin(), p.gid.end());
 }
 
-std::vector<std::uint32_t> NeighbourList::cellOrder(const Particles& p, double skinIn)
+std::vector<HistoryRecord> NeighbourList::history(std::size_t i) const
 {
-    // Build the grid only (cheap) and return particles in cell order.
-    skin = skinIn;
-    rebuild(p, skinIn);
-    return sorted_;
+    std::vector<HistoryRecord> h;
+    for (std::uint32_t e = start[i]; e < start[i + 1]; ++e)
+    {
+        if (vn0[e] == 0) continue;
+        ContactState s;
+        s.shear = shear[e];
+        s.vn0 = vn0[e];
+        if (!roll.empty()) s.roll = roll[e];
+        h.push_back({gidBuild_[j[e]], s});
+    }
+    return h;
+}
+
+void NeighbourList::restore(std::size_t i, const std::vector<HistoryRecord>& h, const Particles& p)
+{
+    for (std::uint32_t e = start[i]; e < start[i + 1]; ++e)
+    {
+        for (const auto& r : h)
+        {
+            if (p.gid[j[e]] != r.partnerGid) continue;
+            shear[e] = r.state.shear;
+            vn0[e] = r.state.vn0;
+            if (!roll.empty()) roll[e] = r.state.roll;
+        }
+    }
+}
+
+long NeighbourList::touching() const
+{
+    long c = 0;
+    for (double v : vn0) c += v != 0;
+    return c;
 }
 
 } // namespace thermalDEM

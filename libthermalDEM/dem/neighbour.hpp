@@ -3,9 +3,10 @@
 //
 // A pair (i, j) is listed once, on the particle with the smaller global id, so the orientation of
 // a pair (and the sign of its stored tangential displacement) does not depend on storage order.
-// Each list entry carries its history (partner gid, tangential spring displacement, rolling
-// torque, approach speed at first touch). The list is rebuilt when a particle has moved more than
-// half the skin since the last build; rebuild() carries every pair's history over by partner gid.
+// Each list entry carries its history in flat arrays (tangential spring displacement, approach
+// speed at first touch, rolling spring torque if rolling friction is on). The list is rebuilt
+// when a particle has moved more than half the skin since the last build; rebuild() carries every
+// pair's history over by owner and partner gid, so any reordering in between is harmless.
 #pragma once
 
 #include "dem/vec3.hpp"
@@ -25,35 +26,45 @@ struct ContactState
     double vn0 = 0;         // normal approach speed at first touch [m/s] (0: not touching)
 };
 
+// One history record of a particle, as it travels with the particle on migration.
+struct HistoryRecord
+{
+    std::int64_t partnerGid;
+    ContactState state;
+};
+
 class NeighbourList
 {
 public:
-    // CSR: partners of particle i are j[start[i] .. start[i+1]).
+    // CSR: partners of particle i are j[start[i] .. start[i+1]); history beside each entry.
     std::vector<std::uint32_t> start;
     std::vector<std::uint32_t> j;
-    std::vector<std::int64_t> partnerGid;
-    std::vector<ContactState> state;
+    std::vector<Vec3> shear;
+    std::vector<double> vn0;
+    std::vector<Vec3> roll;         // empty unless built withRolling
 
     double skin = 0;
     long builds = 0;
 
-    // Rebuild from the particle positions, keeping the history of pairs that are still listed
-    // (found by owner and partner gid, so any reordering of the particles in between is fine).
-    void rebuild(const Particles& p, double skin);
+    // Rebuild from the particle positions, keeping the history of pairs still listed.
+    void rebuild(const Particles& p, double skin, bool withRolling);
 
     // True when some particle moved more than skin/2 since the last build (or none was made).
     bool needsRebuild(const Particles& p) const;
 
-    // History entries of particle i (for migration): partner gids and states.
-    std::size_t count(std::size_t i) const { return start[i + 1] - start[i]; }
+    // Particle indices in cell order (z, y, x) from the last build, for spatial sorting.
+    const std::vector<std::uint32_t>& cellOrder() const { return sorted_; }
 
-    // Particle indices in cell order (z, y, x), for spatial sorting; rebuilds the list.
-    std::vector<std::uint32_t> cellOrder(const Particles& p, double skin);
+    // Touching contacts listed on particle i (partner gid and history), e.g. for migration.
+    std::vector<HistoryRecord> history(std::size_t i) const;
+    // Put records back on particle i (entries with matching partner gid), after a rebuild.
+    void restore(std::size_t i, const std::vector<HistoryRecord>& h, const Particles& p);
+
+    long touching() const;
 
 private:
-    std::vector<Vec3> xBuild_;      // positions at the last build
-    std::vector<std::int64_t> ownerGid_;    // gid of each list owner at the last build
-    // scratch for the grid
+    std::vector<Vec3> xBuild_;              // positions at the last build
+    std::vector<std::int64_t> gidBuild_;    // gid of each index at the last build
     std::vector<std::uint32_t> cellStart_, cellOf_, sorted_;
 };
 

@@ -64,11 +64,7 @@ std::int64_t System::addParticle(const ParticleInit& q, bool ghost)
     nextGid_ = std::max(nextGid_, c.gid + 1);
     const Material& m = mats_[c.material];
     p_.add(c, m.rho, m.cp, ghost);
-    if (initialised_)
-    {
-        planeState_.resize(p_.size() * planes_.size());
-        rebuildLists();
-    }
+    if (initialised_) rebuildLists();
     return c.gid;
 }
 
@@ -106,7 +102,7 @@ int System::addWall(const TriangleWall& w)
 void System::setMeshVertices(int k, const std::vector<Vec3>& vertices)
 {
     meshes_.at(k).vertices = vertices;
-    if (initialised_) rebuildTriangleCandidates();
+    if (initialised_) rebuildWallLists();
 }
 
 void System::initialise()
@@ -164,7 +160,6 @@ void System::initialise()
         for (const auto& k : planeKernel_) anyRolling_ |= k.k.muRoll > 0;
         for (const auto& k : meshKernel_) anyRolling_ |= k.k.muRoll > 0;
     }
-    planeState_.assign(p_.size() * planes_.size(), ContactState());
     rebuildLists();
     validateOverlaps();
     computeForces(0);
@@ -322,29 +317,55 @@ void System::assessStability()
 
 void System::rebuildLists()
 {
-    nl_.rebuild(p_, set_.skin);
-    rebuildTriangleCandidates();
+    nl_.rebuild(p_, set_.skin, anyRolling_);
+    rebuildWallLists();
 }
 
-void System::rebuildTriangleCandidates()
+void System::rebuildWallLists()
 {
-    // Old history by (particle gid, mesh, triangle).
-    std::unordered_map<std::int64_t, std::pair<std::uint32_t, std::uint32_t>> old;
-    for (std::size_t k = 0; k + 1 < triStart_.size(); ++k)
-    {
-        if (triStart_[k + 1] > triStart_[k]) old.emplace(triOwner_[k], std::make_pair(triStart_[k], triStart_[k + 1]));
-    }
-    std::vector<std::uint32_t> oMesh, oTri;
-    std::vector<ContactState> oState;
-    oMesh.swap(triMesh_);
-    oTri.swap(triIndex_);
-    oState.swap(triState_);
     const std::size_t n = p_.nOwned;
-    triStart_.assign(meshes_.empty() ? 0 : n + 1, 0);
-    triOwner_.assign(p_.gid.begin(), p_.gid.begin() + (meshes_.empty() ? 0 : n));
-    if (meshes_.empty()) return;
+    // Carry history over by (owner gid, wall, triangle).
+    auto rebuild = [&](WallList& L, auto&& candidates)
+    {
+        WallList old;
+        std::swap(old, L);
+        std::unordered_map<std::int64_t, std::size_t> oldOf;
+        for (std::size_t k = 0; k + 1 < old.start.size(); ++k)
+            if (old.start[k + 1] > old.start[k]) oldOf.emplace(old.ownerGid[k], k);
+        L.start.assign(n + 1, 0);
+        L.ownerGid.assign(p_.gid.begin(), p_.gid.begin() + n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            std::uint32_t os = 0, oe = 0;
+            if (!oldOf.empty())
+            {
+                auto it = oldOf.find(p_.gid[i]);
+                if (it != oldOf.end()) { os = old.start[it->second]; oe = old.start[it->second + 1]; }
+            }
+            candidates(i, [&](std::uint32_t w, std::uint32_t t)
+            {
+                L.wall.push_back(w);
+                L.tri.push_back(t);
+                ContactState st;
+                for (std::uint32_t o = os; o < oe; ++o)
+                    if (old.wall[o] == w && old.tri[o] == t) { st = old.state[o]; break; }
+                L.state.push_back(st);
+            });
+            L.start[i + 1] = std::uint32_t(L.wall.size());
+        }
+    };
+    rebuild(planeList_, [&](std::size_t i, auto&& add)
+    {
+        for (std::size_t w = 0; w < planes_.size(); ++w)
+            if (signedDistance(planes_[w], p_.x[i]) < p_.radius[i] + set_.skin) add(std::uint32_t(w), 0);
+    });
+    if (meshes_.empty())
+    {
+        triList_ = WallList();
+        return;
+    }
     // Brute force over triangles with a bounding-box reject: fine for walls of up to some
-    // thousands of triangles rebuilt every few hundred steps.
+    // thousands of triangles, rebuilt with the neighbour list.
     std::vector<Vec3> bmin, bmax;
     std::vector<std::uint32_t> bm, bt;
     for (std::size_t m = 0; m < meshes_.size(); ++m)
@@ -361,13 +382,10 @@ void System::rebuildTriangleCandidates()
             bt.push_back(std::uint32_t(t));
         }
     }
-    for (std::size_t i = 0; i < n; ++i)
+    rebuild(triList_, [&](std::size_t i, auto&& add)
     {
         const double cut = p_.radius[i] + set_.skin;
         const Vec3& x = p_.x[i];
-        std::uint32_t os = 0, oe = 0;
-        auto it = old.find(p_.gid[i]);
-        if (it != old.end()) { os = it->second.first; oe = it->second.second; }
         for (std::size_t q = 0; q < bm.size(); ++q)
         {
             if (x.x < bmin[q].x - cut || x.x > bmax[q].x + cut || x.y < bmin[q].y - cut
@@ -377,18 +395,9 @@ void System::rebuildTriangleCandidates()
             const auto& T = W.triangles[bt[q]];
             const Vec3 cp = closestPointOnTriangle(x, W.vertices[T[0]], W.vertices[T[1]],
                                                    W.vertices[T[2]]);
-            if (norm2(x - cp) >= cut * cut) continue;
-            triMesh_.push_back(bm[q]);
-            triIndex_.push_back(bt[q]);
-            ContactState st;
-            for (std::uint32_t o = os; o < oe; ++o)
-            {
-                if (oMesh[o] == bm[q] && oTri[o] == bt[q]) { st = oState[o]; break; }
-            }
-            triState_.push_back(st);
+            if (norm2(x - cp) < cut * cut) add(bm[q], bt[q]);
         }
-        triStart_[i + 1] = std::uint32_t(triMesh_.size());
-    }
+    });
 }
 
 void System::computeForces(double dtHist)
@@ -406,26 +415,29 @@ void System::computeForces(double dtHist)
     triangleForces(dtHist);
 }
 
-void System::checkRelease(ContactState& s, double vn, double e, const std::string& what)
+void System::checkRelease(double& vn0, double vn, double e, const char* kind, std::size_t i,
+                          long other)
 {
-    // vn > 0: separating speed at release; s.vn0: approach speed at first touch.
+    // vn > 0: separating speed at release; vn0: approach speed at first touch.
     const double floor = 1e-3 * report_.impactSpeed;
-    if (s.vn0 > 1e-299 && vn > floor)
+    if (vn0 > 1e-299 && vn > floor)
     {
-        const double ratio = vn / (e * s.vn0);
+        const double ratio = vn / (e * vn0);
         if (ratio > 1 + set_.energyGainTolerance)
         {
             ++diag_.energyGainContacts;
             if (ratio > diag_.worstReboundRatio)
             {
                 diag_.worstReboundRatio = ratio;
-                diag_.lastWarning = what + " released at " + str(vn) + " m/s after arriving at "
-                    + str(s.vn0) + " m/s (e = " + str(e) + "): the contact created energy; "
-                    "the time step is too large for this contact";
+                const std::string who = std::string(kind) == "particle"
+                    ? particleName(p_, std::size_t(other)) : "wall " + std::string(kind);
+                diag_.lastWarning = particleName(p_, i) + " - " + who + " contact released at "
+                    + str(vn) + " m/s after arriving at " + str(vn0) + " m/s (e = " + str(e)
+                    + "): the contact created energy; the time step is too large for it";
             }
         }
     }
-    s = ContactState();
+    vn0 = 0;
 }
 
 void System::pairForces(double dtHist)
@@ -445,7 +457,10 @@ void System::pairForces(double dtHist)
     double* sumH = sumH_.data();
     const std::uint32_t* start = nl_.start.data();
     const std::uint32_t* jl = nl_.j.data();
-    ContactState* state = nl_.state.data();
+    Vec3* shear = nl_.shear.data();
+    double* vn0 = nl_.vn0.data();
+    Vec3* roll = anyRolling_ ? nl_.roll.data() : nullptr;
+    Vec3 rollDummy;
     const bool conduct = set_.conduction;
     const bool heatImpact = set_.impactHeating, heatFriction = set_.frictionalHeating;
     const KernelOptions opt{dtHist, anyRolling_};
@@ -465,14 +480,14 @@ void System::pairForces(double dtHist)
             const double r2 = norm2(d);
             const double rk = rad[k];
             const double R = ri + rk;
-            ContactState& s = state[e];
             if (r2 >= R * R)
             {
-                if (s.vn0 != 0)
+                if (vn0[e] != 0)
                 {
                     const Vec3 nn = (1 / std::sqrt(r2)) * d;
-                    checkRelease(s, dot(vi - v[k], nn), rowK[mat[k]].e,
-                                 particleName(p_, i) + "-" + particleName(p_, k) + " contact");
+                    checkRelease(vn0[e], dot(vi - v[k], nn), rowK[mat[k]].e, "particle", i, long(k));
+                    shear[e] = Vec3{};
+                    if (roll) roll[e] = Vec3{};
                 }
                 continue;
             }
@@ -491,7 +506,8 @@ void System::pairForces(double dtHist)
                 const double Ii = 1.4 * mi * ri * ri, Ik = 1.4 * mk * rk * rk;
                 g.Iroll = Ii * Ik / (Ii + Ik);
             }
-            const ContactResult c = hertzMindlin(g, K.k, s, opt);
+            const ContactResult c = hertzMindlin(g, K.k, shear[e], roll ? roll[e] : rollDummy,
+                                                 vn0[e], opt);
             fi += c.force;
             f[k] -= c.force;
             const Vec3 tt = cross(g.n, c.ft);
@@ -514,11 +530,14 @@ void System::pairForces(double dtHist)
             if (dtHist > 0)
             {
                 dissipated += (c.dampPower + c.slipPower) * dtHist;
-                double heat = 0;
-                if (heatImpact) { heat += c.dampPower; impactHeat += c.dampPower * dtHist; }
-                if (heatFriction) { heat += c.slipPower; frictionHeat += c.slipPower * dtHist; }
-                qi += 0.5 * heat;       // shared equally by the two bodies
-                Q[k] += 0.5 * heat;
+                if (heatImpact || heatFriction)
+                {
+                    double heat = 0;
+                    if (heatImpact) { heat += c.dampPower; impactHeat += c.dampPower * dtHist; }
+                    if (heatFriction) { heat += c.slipPower; frictionHeat += c.slipPower * dtHist; }
+                    qi += 0.5 * heat;       // shared equally by the two bodies
+                    Q[k] += 0.5 * heat;
+                }
             }
         }
         f[i] += fi;
@@ -533,24 +552,26 @@ void System::pairForces(double dtHist)
 
 void System::planeForces(double dtHist)
 {
-    const std::size_t n = p_.nOwned, np = planes_.size();
-    if (np == 0) return;
+    const std::size_t n = planeList_.start.empty() ? 0 : p_.nOwned;
     const int nm = mats_.size();
     const KernelOptions opt{dtHist, anyRolling_};
     for (std::size_t i = 0; i < n; ++i)
     {
         const double ri = p_.radius[i];
-        for (std::size_t wl = 0; wl < np; ++wl)
+        for (std::uint32_t e = planeList_.start[i]; e < planeList_.start[i + 1]; ++e)
         {
+            const std::uint32_t wl = planeList_.wall[e];
             const PlaneWall& W = planes_[wl];
             const double dist = signedDistance(W, p_.x[i]);
-            ContactState& s = planeState_[i * np + wl];
+            ContactState& s = planeList_.state[e];
             const PairKernel& K = planeKernel_[wl * nm + p_.material[i]];
             if (dist >= ri)
             {
                 if (s.vn0 != 0)
-                    checkRelease(s, dot(p_.v[i], W.normal), K.e,
-                                 particleName(p_, i) + "-wall " + W.name + " contact");
+                {
+                    checkRelease(s.vn0, dot(p_.v[i], W.normal), K.e, W.name.c_str(), i, -1);
+                    s = ContactState();
+                }
                 continue;
             }
             wallContact(i, W.normal, ri - dist, K, s, opt, W.thermal, dtHist);
@@ -571,7 +592,7 @@ void System::wallContact(std::size_t i, const Vec3& n, double delta, const PairK
     g.vc = p_.v[i] - cross(ri * p_.omega[i], n);
     g.omegaRel = p_.omega[i];
     g.Iroll = 1.4 * mi * ri * ri;
-    const ContactResult c = hertzMindlin(g, K.k, s, opt);
+    const ContactResult c = hertzMindlin(g, K.k, s.shear, s.roll, s.vn0, opt);
     p_.f[i] += c.force;
     p_.torque[i] += c.mroll - ri * cross(n, c.ft);
     if (set_.conduction && !th.adiabatic)
@@ -595,7 +616,7 @@ void System::wallContact(std::size_t i, const Vec3& n, double delta, const PairK
 
 void System::triangleForces(double dtHist)
 {
-    if (meshes_.empty()) return;
+    if (triList_.start.empty()) return;
     const std::size_t n = p_.nOwned;
     const int nm = mats_.size();
     const KernelOptions opt{dtHist, anyRolling_};
@@ -607,21 +628,23 @@ void System::triangleForces(double dtHist)
         const double ri = p_.radius[i];
         const Vec3 x = p_.x[i];
         touch.clear();
-        for (std::uint32_t e = triStart_[i]; e < triStart_[i + 1]; ++e)
+        for (std::uint32_t e = triList_.start[i]; e < triList_.start[i + 1]; ++e)
         {
-            const auto& W = meshes_[triMesh_[e]];
-            const auto& T = W.triangles[triIndex_[e]];
+            const auto& W = meshes_[triList_.wall[e]];
+            const auto& T = W.triangles[triList_.tri[e]];
             const Vec3 cp = closestPointOnTriangle(x, W.vertices[T[0]], W.vertices[T[1]],
                                                    W.vertices[T[2]]);
             const double d2 = norm2(x - cp);
             if (d2 >= ri * ri || d2 == 0)
             {
-                ContactState& s = triState_[e];
+                ContactState& s = triList_.state[e];
                 if (s.vn0 != 0)
                 {
                     const Vec3 nn = d2 > 0 ? (1 / std::sqrt(d2)) * (x - cp) : Vec3{};
-                    checkRelease(s, dot(p_.v[i], nn), meshKernel_[triMesh_[e] * nm + p_.material[i]].e,
-                                 particleName(p_, i) + "-wall " + W.name + " contact");
+                    checkRelease(s.vn0, dot(p_.v[i], nn),
+                                 meshKernel_[triList_.wall[e] * nm + p_.material[i]].e,
+                                 W.name.c_str(), i, -1);
+                    s = ContactState();
                 }
                 continue;
             }
@@ -631,23 +654,24 @@ void System::triangleForces(double dtHist)
         // Nearest first; a point that is not in front of an accepted contact plane is the same
         // contact seen from a neighbouring triangle (shared edge or vertex, flat or convex) and
         // is skipped; concave corners give two contacts, as they should.
-        std::sort(touch.begin(), touch.end(), [](const Touch& a, const Touch& b) { return a.dist < b.dist; });
+        std::sort(touch.begin(), touch.end(),
+                  [](const Touch& a, const Touch& b) { return a.dist < b.dist; });
         accepted.clear();
         for (const Touch& t : touch)
         {
             const Vec3 nrm = (1 / t.dist) * (x - t.cp);
             bool shadowed = false;
             for (const auto& a : accepted) shadowed |= dot(t.cp - a.first, a.second) <= 1e-9 * ri;
-            ContactState& s = triState_[t.e];
+            ContactState& s = triList_.state[t.e];
             if (shadowed)
             {
                 s = ContactState();
                 continue;
             }
             accepted.push_back({t.cp, nrm});
-            const auto& W = meshes_[triMesh_[t.e]];
-            wallContact(i, nrm, ri - t.dist, meshKernel_[triMesh_[t.e] * nm + p_.material[i]], s,
-                        opt, W.thermal, dtHist);
+            const auto& W = meshes_[triList_.wall[t.e]];
+            wallContact(i, nrm, ri - t.dist, meshKernel_[triList_.wall[t.e] * nm + p_.material[i]],
+                        s, opt, W.thermal, dtHist);
         }
     }
 }
@@ -755,16 +779,17 @@ EnergyBudget System::energy() const
             const double R = p_.radius[i] + p_.radius[k];
             const double delta = R - norm(p_.x[i] - p_.x[k]);
             E.elastic += contactElasticEnergy(pairKernel_[p_.material[i] * nm + p_.material[k]].k,
-                                              p_.radius[i] * p_.radius[k] / R, delta, nl_.state[e]);
+                                              p_.radius[i] * p_.radius[k] / R, delta, nl_.shear[e]);
         }
     }
-    for (std::size_t i = 0; i < n && !planeState_.empty(); ++i)
+    for (std::size_t i = 0; i + 1 < planeList_.start.size(); ++i)
     {
-        for (std::size_t w = 0; w < planes_.size(); ++w)
+        for (std::uint32_t e = planeList_.start[i]; e < planeList_.start[i + 1]; ++e)
         {
+            const std::uint32_t w = planeList_.wall[e];
             const double delta = p_.radius[i] - signedDistance(planes_[w], p_.x[i]);
             E.elastic += contactElasticEnergy(planeKernel_[w * nm + p_.material[i]].k,
-                                              p_.radius[i], delta, planeState_[i * planes_.size() + w]);
+                                              p_.radius[i], delta, planeList_.state[e].shear);
         }
     }
     E.dissipated = dissipated_;
@@ -776,24 +801,17 @@ EnergyBudget System::energy() const
 
 void System::sortSpatially()
 {
-    std::vector<std::uint32_t> cells = nl_.cellOrder(p_, set_.skin);
+    nl_.rebuild(p_, set_.skin, anyRolling_);
+    const std::vector<std::uint32_t>& cells = nl_.cellOrder();
     std::vector<std::size_t> order;
     order.reserve(p_.size());
     for (std::uint32_t k : cells) if (k < p_.nOwned) order.push_back(k);
     for (std::uint32_t k : cells) if (k >= p_.nOwned) order.push_back(k);
     p_.permute(order);
-    const std::size_t np = planes_.size();
-    if (np)
-    {
-        std::vector<ContactState> s(planeState_.size());
-        for (std::size_t k = 0; k < order.size(); ++k)
-            for (std::size_t w = 0; w < np; ++w) s[k * np + w] = planeState_[order[k] * np + w];
-        planeState_.swap(s);
-    }
     std::vector<double> h(sumH_.size());
     for (std::size_t k = 0; k < order.size() && k < h.size(); ++k) h[k] = sumH_[order[k]];
     sumH_.swap(h);
-    rebuildLists();
+    rebuildLists();     // history follows by gid
 }
 
 long System::indexOf(std::int64_t gid) const

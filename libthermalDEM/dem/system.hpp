@@ -141,12 +141,15 @@ private:
     bool anyRolling_ = false;
     ConductionCorrection correction_ = ConductionCorrection::none;
     TemperatureIntegrator tint_ = TemperatureIntegrator::explicitEuler;
-    std::vector<ContactState> planeState_;      // [i * nPlanes + w]
-    // triangle candidates: CSR over particles, entries (mesh, triangle) + history
-    std::vector<std::uint32_t> triStart_;
-    std::vector<std::uint32_t> triMesh_, triIndex_;
-    std::vector<std::int64_t> triOwner_;
-    std::vector<ContactState> triState_;
+    // Wall contact candidates (within radius + skin at the last list build), CSR over owned
+    // particles; wall = plane or mesh index, tri = triangle index (0 for planes); history beside.
+    struct WallList
+    {
+        std::vector<std::uint32_t> start, wall, tri;
+        std::vector<ContactState> state;
+        std::vector<std::int64_t> ownerGid;     // gid of each owner index at the build
+    };
+    WallList planeList_, triList_;
     std::vector<double> sumH_;                  // per particle, last step [W/K]
     double time_ = 0;
     long steps_ = 0;
@@ -156,13 +159,14 @@ private:
 
     void validateParticles() const;
     void validateOverlaps() const;
-    void checkRelease(ContactState& s, double vn, double e, const std::string& what);
+    // A contact has ended: check it did not release more energy than e allows, reset history.
+    void checkRelease(double& vn0, double vn, double e, const char* kind, std::size_t i, long other);
     void wallContact(std::size_t i, const Vec3& n, double delta, const PairKernel& K,
                      ContactState& s, const KernelOptions& opt, const WallThermal& th,
                      double dtHist);
     void assessStability();
     void rebuildLists();
-    void rebuildTriangleCandidates();
+    void rebuildWallLists();
     void computeForces(double dtHistory);
     void pairForces(double dtHistory);
     void planeForces(double dtHistory);
