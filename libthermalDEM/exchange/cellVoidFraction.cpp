@@ -74,12 +74,19 @@ ParticleCellMap divided(const SphereSet& p, const CellLocator& locate)
     m.offset.reserve(p.n + 1);
     m.offset.push_back(0);
     std::vector<long> hits;
+    static const std::vector<Vector> unit = dividedPoints(1.0);
     for (std::size_t i = 0; i < p.n; ++i)
     {
-        hits.clear();
-        for (const Vector& o : dividedPoints(p.radius[i]))
+        if (!(p.radius[i] > 0.0) || !std::isfinite(p.radius[i]))
         {
-            const Vector x{p.centre[i][0] + o[0], p.centre[i][1] + o[1], p.centre[i][2] + o[2]};
+            requirePositive("divided", "radius of particle " + str(i), p.radius[i]);
+        }
+        const double r = p.radius[i];
+        hits.clear();
+        for (const Vector& o : unit)
+        {
+            const Vector x{p.centre[i][0] + r * o[0], p.centre[i][1] + r * o[1],
+                           p.centre[i][2] + r * o[2]};
             const long c = locate(x);
             checkCell(c);
             if (c >= 0) hits.push_back(c);

@@ -38,7 +38,8 @@ public:
             double total = 1.0;
             for (int k = 0; k < 3; ++k)
             {
-                dim_[k] = static_cast<long>(std::floor((hi_[k] - lo_[k]) / h_)) + 1;
+                // capped before the cast so that a far-away particle cannot overflow it
+                dim_[k] = static_cast<long>(std::min(std::floor((hi_[k] - lo_[k]) / h_), 1e9)) + 1;
                 total *= static_cast<double>(dim_[k]);
             }
             if (total <= maxCells) break;
@@ -109,7 +110,10 @@ std::vector<double> revVoidFraction(const SphereSet& p, const REVSettings& rev,
     double rMax = 0.0;
     for (std::size_t i = 0; i < p.n; ++i)
     {
-        requirePositive(where, "radius of particle " + str(i), p.radius[i]);
+        if (!(p.radius[i] > 0.0) || !std::isfinite(p.radius[i]))
+        {
+            requirePositive(where, "radius of particle " + str(i), p.radius[i]);
+        }
         for (int k = 0; k < 3; ++k)
         {
             if (!std::isfinite(p.centre[i][k]))
