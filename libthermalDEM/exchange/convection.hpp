@@ -27,6 +27,9 @@ double Gunn(double Re, double Pr, double eps);
 // Valid 0 <= Re < 200, 0.6 <= Pr <= 380 (their data); eps is not used.
 double RanzMarshall(double Re, double Pr, double eps);
 
+// The seed's law, the default of the "convectionModel" keyword.
+constexpr const char* defaultConvectionModel = "Gunn";
+
 // A Nusselt law, as selected by name.
 using NusseltLaw = double (*)(double Re, double Pr, double eps);
 

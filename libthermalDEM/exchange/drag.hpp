@@ -87,6 +87,9 @@ double DiFelice(const DragInput& in, const DragCoeffs& c = DragCoeffs());
 // Valid: dilute to moderately dense beds, eps > 0.8 by Gidaspow's usage. c is not used.
 double WenYu(const DragInput& in, const DragCoeffs& c = DragCoeffs());
 
+// The seed's law, the default of the "dragModel" keyword.
+constexpr const char* defaultDragModel = "BrownLawler";
+
 // A drag law, as selected by name.
 using DragLaw = double (*)(const DragInput&, const DragCoeffs&);
 

@@ -71,6 +71,7 @@ TEST(ConvectionSelection, byNameAndUnknownName)
 {
     EXPECT_EQ(selectConvection("Gunn"), &Gunn);
     EXPECT_EQ(selectConvection("RanzMarshall"), &RanzMarshall);
+    EXPECT_EQ(selectConvection(defaultConvectionModel), &Gunn);  // the seed's law by default
     try
     {
         selectConvection("gunn");

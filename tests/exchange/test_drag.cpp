@@ -126,6 +126,7 @@ TEST(DragSelection, byNameAndUnknownName)
     EXPECT_EQ(selectDrag("BrownLawler"), &BrownLawler);
     EXPECT_EQ(selectDrag("DiFelice"), &DiFelice);
     EXPECT_EQ(selectDrag("WenYu"), &WenYu);
+    EXPECT_EQ(selectDrag(defaultDragModel), &BrownLawler);  // the seed's law by default
     try
     {
         selectDrag("Ergun");
