@@ -14,17 +14,17 @@
 namespace thermalDEM {
 namespace exchange {
 
-// Gunn (1978), Int. J. Heat Mass Transfer 21:467-476, eq. 22 (seed eq. 12):
+// Gunn (1978), Int. J. Heat Mass Transfer 21:467-476 (seed eq. 12):
 //     Nu = (7 - 10 eps + 5 eps^2)(1 + 0.7 Re^0.2 Pr^(1/3))
 //        + (1.33 - 2.4 eps + 1.2 eps^2) Re^0.7 Pr^(1/3)                                  [-]
 // Valid 0.35 <= eps <= 1, Re < 1e5 (Re = Re_p above). Evaluated (not refused) for eps < 0.35,
 // which a local REV void fraction can reach. Re -> 0: Nu -> 7 - 10 eps + 5 eps^2 (2 at eps = 1).
-// The seed prints Pr^0.33; we use Gunn's exponent 1/3 (0.4 % apart at Pr = 7).
+// The seed prints Pr^0.33; we use Gunn's exponent 1/3 (0.65 % apart at Pr = 7).
 double Gunn(double Re, double Pr, double eps);
 
 // Ranz & Marshall (1952), Chem. Eng. Prog. 48:141-146 and 173-180, single sphere:
 //     Nu = 2 + 0.6 Re^(1/2) Pr^(1/3)                                                   [-]
-// Valid 0 <= Re < 200, 0.6 <= Pr <= 380 (their data); eps is not used.
+// Valid for a single sphere, Re up to about 200 (their data); eps is not used.
 double RanzMarshall(double Re, double Pr, double eps);
 
 // The seed's law, the default of the "convectionModel" keyword.

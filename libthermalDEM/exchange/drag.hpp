@@ -50,7 +50,7 @@ struct DragCoeffs
 // Re_p = eps d |u_f - u_p| / nu_f [-] (seed eq. 8). Throws InputError on bad input.
 double particleReynolds(const DragInput& in);
 
-// Brown & Lawler (2003), J. Environ. Eng. 129(3):222-231, eq. 19; valid Re < 2e5:
+// Brown & Lawler (2003), J. Environ. Eng. 129(3):222-231; valid Re < 2e5:
 //     C_D = 24/Re (1 + 0.150 Re^0.681) + 0.407 / (1 + 8710/Re)                     [-]
 double brownLawlerCD(double Re);
 
@@ -72,7 +72,7 @@ double diFeliceChi(double Re);
 // Seed eqs. 7-8: Brown-Lawler C_D, Di Felice's form with a fixed exponent chi (default 4.75):
 //     F = C_D/8 pi rho_f d^2 eps^2 |u_f - u_p| (u_f - u_p) eps^-chi
 //     beta = pi/8 rho_f d nu_f eps^(1 - chi) (C_D Re_p)                            [kg/s]
-// Valid: Re_p < 2e5 (C_D); chi = 4.75 is the seed's fit for its aluminium-water bed.
+// Valid: Re_p < 2e5 (C_D); chi = 4.75 is the seed's value (after Al-Arkawazi et al. 2018).
 double BrownLawler(const DragInput& in, const DragCoeffs& c = DragCoeffs());
 
 // Di Felice (1994), Int. J. Multiphase Flow 20(1):153-159: Dallavalle C_D and variable

@@ -26,7 +26,7 @@ Vector pressureGradientForce(double d, const Vector& gradP);
 // the left side, (m_p + m_a) du_p/dt = ... + m_a Du_f/Dt. For aluminium in water m_a/m_p =
 // 0.5/2.7 = 19 %, which matters only while the particle accelerates (it does not change the
 // terminal velocity nor the bed's equilibrium). Reference: Crowe, Schwarzkopf, Sommerfeld &
-// Tsuji, Multiphase Flows with Droplets and Particles (2012), sec. 4.3.
+// Tsuji, Multiphase Flows with Droplets and Particles (2012).
 struct AddedMass
 {
     bool enabled = false;

@@ -1,5 +1,5 @@
 // Fluid-wall convective heat transfer of the column, as in the seed (after Laguerre, Amara &
-// Flick 2006, J. Food Eng. 76:523-532):
+// Flick 2006, as the seed cites it):
 //
 //     Nu_w = a Re_D^b Pr^c,   Re_D = rho_f u_f D / mu_f,   h_w = Nu_w lambda_f / D
 //
