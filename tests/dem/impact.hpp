@@ -1,6 +1,7 @@
 // Test helper: run one binary impact (sphere-sphere or sphere-plane) and measure it.
 #pragma once
 
+#include "dem/hertz.hpp"
 #include "dem/system.hpp"
 
 #include <cmath>
