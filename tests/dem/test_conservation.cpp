@@ -47,9 +47,6 @@ TEST(Conservation, elasticGasEnergyDrift)
     // the bound: relative drift of the total (kinetic + elastic) energy below 1e-4
     EXPECT_LT(std::abs(totalEnergy(sys) - E0) / E0, 1e-4);
     EXPECT_LT(worst, 1e-4);            // and at every sampled instant
-    std::cout << "energy drift " << (totalEnergy(sys) - E0) / E0 << " worst " << worst
-              << " contacts sampled " << contactsSeen << " collisions (releases) "
-              << sys.steps() << "\n";
 }
 
 // Damped, frictional, spinning, polydisperse cluster without walls or gravity: the contact
