@@ -2,3 +2,4 @@
 thermalDEM_add_test(test_dem_chungOoi test_chungOoi.cpp)
 thermalDEM_add_test(test_dem_laws test_laws.cpp)
 thermalDEM_add_test(test_dem_conservation test_conservation.cpp)
+thermalDEM_add_test(test_dem_conduction test_conduction.cpp)
