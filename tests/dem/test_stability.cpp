@@ -1,0 +1,145 @@
+// Stability advisor: both sides of the DEM time-step limit, and the refusal.
+#include "impact.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace thermalDEM;
+using namespace thermalDEM::test;
+
+namespace {
+
+// Elastic sphere dropped on an elastic plane at 1 m/s.
+System dropOnPlane(double dt, bool allowUnstable, double maxImpactSpeed = 1.0)
+{
+    MaterialTable mats;
+    mats.add(material("soft", 1e7, 0.3, 2500, 1.0, 0.0));
+    DEMSettings s = quietSettings(dt);
+    s.allowUnstableTimeStep = allowUnstable;
+    s.maxImpactSpeed = maxImpactSpeed;
+    System sys(mats, s);
+    ParticleInit p;
+    p.radius = 1e-3;
+    p.x = {0, 0, 1.001e-3};
+    p.v = {0, 0, -1.0};
+    sys.addParticle(p);
+    PlaneWall w;
+    w.name = "floor";
+    sys.addWall(w);
+    return sys;
+}
+
+double limitFor(double maxImpactSpeed)
+{
+    System probe = dropOnPlane(1e-12, false, maxImpactSpeed);
+    probe.initialise();
+    return probe.stability().dtMechanical;
+}
+
+} // namespace
+
+TEST(Stability, reportNamesTheTimeScales)
+{
+    System sys = dropOnPlane(1e-7, false);
+    sys.initialise();
+    const auto& r = sys.stability();
+    const double m = 2500 * 4.0 / 3.0 * M_PI * 1e-9;
+    const double Es = effectiveModulus(1e7, 0.3, 1e7, 0.3);
+    // the report's numbers are the laws' numbers (same formulas, round-off only)
+    EXPECT_NEAR(r.rayleigh / rayleighTimeStep(1e-3, 2500, 1e7, 0.3), 1, 1e-12);
+    EXPECT_NEAR(r.contactDuration / hertzContactDuration(0.5 * m, Es, 0.5e-3, 1.0), 1, 1e-12);
+    EXPECT_NE(r.text().find("Rayleigh"), std::string::npos);
+}
+
+// Just below the limit, an elastic impact conserves energy to 1e-3: a particle pair meeting at
+// the largest expected (relative) impact speed, the contact the limit is made from, and a wall.
+TEST(Stability, justBelowTheLimitEnergyIsConserved)
+{
+    const double dt = 0.99 * limitFor(1.0);
+    MaterialTable mats;
+    mats.add(material("soft", 1e7, 0.3, 2500, 1.0, 0.0));
+    DEMSettings s = quietSettings(dt);
+    s.maxImpactSpeed = 1.0;
+    System pair(mats, s);
+    ParticleInit a, b;
+    a.radius = b.radius = 1e-3;
+    a.x = {-1.0001e-3, 0, 0};
+    b.x = {1.0001e-3, 0, 0};
+    a.v = {0.5, 0, 0};
+    b.v = {-0.5, 0, 0};
+    pair.addParticle(a);
+    pair.addParticle(b);
+    const auto r = runImpact(pair);
+    // the tolerance: kinetic energy after / before = e^2 within 1e-3 of 1
+    EXPECT_NEAR((r.v1.x * r.v1.x + r.v2.x * r.v2.x) / 0.5, 1.0, 1e-3);
+    EXPECT_EQ(r.energyGainContacts, 0);
+
+    System wall = dropOnPlane(dt, false);
+    const auto w = runImpact(wall);
+    EXPECT_NEAR(w.v1.z * w.v1.z, 1.0, 1e-3);       // same tolerance, wall contact
+    EXPECT_EQ(w.energyGainContacts, 0);
+}
+
+// Above the limit without opt-out: refused, naming the limit, its value and remedies.
+TEST(Stability, aboveTheLimitIsRefused)
+{
+    const double lim = limitFor(1.0);
+    System sys = dropOnPlane(2 * lim, false);
+    try
+    {
+        sys.initialise();
+        FAIL() << "dt = 2x limit accepted";
+    }
+    catch (const InputError& e)
+    {
+        EXPECT_EQ(e.keyword(), "dt");
+        EXPECT_NE(e.valid().find("Hertz contact time"), std::string::npos) << e.what();
+        EXPECT_NE(e.valid().find("remedies"), std::string::npos) << e.what();
+        EXPECT_NE(e.valid().find(str(lim)), std::string::npos) << e.what();
+    }
+}
+
+// Well above the limit with the opt-out: the explicit scheme gains energy in the impact, and
+// the library detects it and says so.
+TEST(Stability, wellAboveTheLimitEnergyGainIsDetected)
+{
+    const double lim = limitFor(1.0);
+    System sys = dropOnPlane(8 * lim, true);
+    const auto r = runImpact(sys);
+    EXPECT_GT(r.v1.z, 1.02);                     // it did gain energy: rebound faster than 1 m/s
+    EXPECT_GE(r.energyGainContacts, 1);          // ... and that was detected
+    EXPECT_GT(sys.diagnostics().worstReboundRatio, 1.02);
+    EXPECT_NE(sys.diagnostics().lastWarning.find("created energy"), std::string::npos);
+}
+
+// The explicit temperature integrator is refused above m c/(sum H + h S); the exponential one
+// accepts the same step and relaxes to the fluid temperature without overshoot.
+TEST(Stability, thermalLimitAndExponentialIntegrator)
+{
+    MaterialTable mats;
+    mats.add(material("m", 1e7, 0.3, 2500, 1.0, 0.0));
+    const double R = 1e-3, m = 2500 * 4.0 / 3.0 * M_PI * R * R * R, c = 1000;
+    const double hS = 10 * m * c / 1e-5;         // relaxation time 1e-6 s, dt 1e-5 s
+    for (const char* integ : {"explicit", "exponential"})
+    {
+        DEMSettings s = quietSettings(1e-5);
+        s.temperatureIntegrator = integ;
+        System sys(mats, s);
+        ParticleInit p;
+        p.radius = R;
+        p.T = 300;
+        sys.addParticle(p);
+        sys.particles().hS[0] = hS;
+        sys.particles().TFluid[0] = 400;
+        if (std::string(integ) == "explicit")
+        {
+            EXPECT_THROW(sys.initialise(), InputError);
+            continue;
+        }
+        sys.initialise();
+        sys.step();
+        // exact exponential: T = Tf + (T0 - Tf) exp(-hS dt/(m c)) (round-off only)
+        EXPECT_NEAR(sys.particles().T[0], 400 - 100 * std::exp(-hS * 1e-5 / (m * c)), 1e-9);
+        // the fluid gave exactly what the particle gained (round-off only)
+        EXPECT_NEAR(sys.particles().fluidHeat[0], m * c * (sys.particles().T[0] - 300), 1e-9);
+    }
+}
