@@ -8,9 +8,8 @@
 // (exchange/sphereGeometry.hpp).
 //
 // Walls: the REV is clipped at every wall plane, i.e. V(REV_i) is the REV's volume on the
-// fluid side of all walls (clippedSphereVolume: exact for one wall and for two walls; with
-// three walls cutting one REV at a box corner, the volume beyond all three is not subtracted
-// back, see there). Particles are restricted to the fluid side the same way: a particle that
+// fluid side of all walls (clippedSphereVolume: closed form for one wall, integrated to 1e-10 of
+// the ball for two or more walls, e.g. at edges and corners, see there). Particles are restricted to the fluid side the same way: a particle that
 // overlaps a wall (soft-contact overlap) counts V(particle on the fluid side), exact when the
 // particle lies wholly inside the REV; for a particle that is both partly inside the REV and
 // cut by a wall, its lens volume is scaled by its fluid-side fraction (approximation: assumes

@@ -29,6 +29,149 @@ double signedDistance(const Vector& x, const WallPlane& w, Vector& n)
     return dot(n, dx);
 }
 
+// Integral of f over [a, b] by adaptive Simpson to an absolute tolerance tol (f continuous).
+template<class F>
+double integrate(F f, double a, double b, double tol)
+{
+    struct Seg { double a, b, fa, fm, fb, whole, tol; int depth; };
+    auto simpson = [](double a, double b, double fa, double fm, double fb) {
+        return (b - a) / 6.0 * (fa + 4.0 * fm + fb);
+    };
+    double total = 0.0;
+    std::vector<Seg> stack;
+    {
+        const double fa = f(a), fb = f(b), fm = f(0.5 * (a + b));
+        stack.push_back({a, b, fa, fm, fb, simpson(a, b, fa, fm, fb), tol, 0});
+    }
+    while (!stack.empty())
+    {
+        const Seg g = stack.back();
+        stack.pop_back();
+        const double m = 0.5 * (g.a + g.b);
+        const double flm = f(0.5 * (g.a + m)), frm = f(0.5 * (m + g.b));
+        const double left = simpson(g.a, m, g.fa, flm, g.fm);
+        const double right = simpson(m, g.b, g.fm, frm, g.fb);
+        const double err = left + right - g.whole;
+        // at least 16 panels, so that a region narrow in t cannot hide between the first samples
+        if (g.depth >= 40 || (g.depth >= 4 && std::abs(err) <= 15.0 * g.tol))
+        {
+            total += left + right + err / 15.0;
+        }
+        else
+        {
+            stack.push_back({g.a, m, g.fa, flm, g.fm, left, 0.5 * g.tol, g.depth + 1});
+            stack.push_back({m, g.b, g.fm, frm, g.fb, right, 0.5 * g.tol, g.depth + 1});
+        }
+    }
+    return total;
+}
+
+struct Point2 { double a, b; };
+
+double cross(const Point2& p, const Point2& q) { return p.a * q.b - p.b * q.a; }
+
+// Signed area of the disc |y| <= rho (centre at the origin) intersected with the triangle
+// (origin, p, q): the segment is split at the circle; pieces inside add a triangle, pieces
+// outside a circular sector.
+double discTriangleArea(double rho, const Point2& p, const Point2& q)
+{
+    const Point2 d{q.a - p.a, q.b - p.b};
+    const double A = d.a * d.a + d.b * d.b;
+    if (A == 0.0) return 0.0;
+    const double B = 2.0 * (p.a * d.a + p.b * d.b), C = p.a * p.a + p.b * p.b - rho * rho;
+    double s[4] = {0.0, 0.0, 0.0, 1.0};
+    int ns = 1;
+    const double disc = B * B - 4.0 * A * C;
+    if (disc > 0.0)
+    {
+        const double r = std::sqrt(disc);
+        for (double si : {(-B - r) / (2.0 * A), (-B + r) / (2.0 * A)})
+        {
+            if (si > 0.0 && si < 1.0) s[ns++] = si;
+        }
+    }
+    s[ns++] = 1.0;
+    double area = 0.0;
+    for (int k = 0; k + 1 < ns; ++k)
+    {
+        const Point2 u{p.a + s[k] * d.a, p.b + s[k] * d.b};
+        const Point2 v{p.a + s[k + 1] * d.a, p.b + s[k + 1] * d.b};
+        const double sm = 0.5 * (s[k] + s[k + 1]);
+        const Point2 m{p.a + sm * d.a, p.b + sm * d.b};
+        if (m.a * m.a + m.b * m.b <= rho * rho)
+        {
+            area += 0.5 * cross(u, v);
+        }
+        else
+        {
+            area += 0.5 * rho * rho * std::atan2(cross(u, v), u.a * v.a + u.b * v.b);
+        }
+    }
+    return area;
+}
+
+// Keep the part of the convex polygon where alpha a + beta b >= gamma (Sutherland-Hodgman).
+std::vector<Point2> clip(const std::vector<Point2>& poly, double alpha, double beta, double gamma)
+{
+    std::vector<Point2> out;
+    const std::size_t n = poly.size();
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        const Point2& P = poly[k];
+        const Point2& Q = poly[(k + 1) % n];
+        const double fP = alpha * P.a + beta * P.b - gamma;
+        const double fQ = alpha * Q.a + beta * Q.b - gamma;
+        if (fP >= 0.0) out.push_back(P);
+        if ((fP >= 0.0) != (fQ >= 0.0))
+        {
+            const double s = fP / (fP - fQ);
+            out.push_back({P.a + s * (Q.a - P.a), P.b + s * (Q.b - P.b)});
+        }
+    }
+    return out;
+}
+
+// Volume of the sphere (radius R, centre at the origin) on the fluid side n_k . y >= -h_k of
+// every wall k, by slices normal to n_0: each slice is a disc cut by half-planes (a convex
+// polygon), whose area is exact; the slices are integrated by adaptive Simpson.
+double slicedVolume(double R, const std::vector<double>& h, const std::vector<Vector>& n)
+{
+    const Vector& e3 = n[0];
+    const Vector t0 = std::abs(e3[0]) < 0.9 ? Vector{1.0, 0.0, 0.0} : Vector{0.0, 1.0, 0.0};
+    Vector e1{e3[1] * t0[2] - e3[2] * t0[1], e3[2] * t0[0] - e3[0] * t0[2],
+              e3[0] * t0[1] - e3[1] * t0[0]};
+    const double l1 = std::sqrt(dot(e1, e1));
+    e1 = {e1[0] / l1, e1[1] / l1, e1[2] / l1};
+    const Vector e2{e3[1] * e1[2] - e3[2] * e1[1], e3[2] * e1[0] - e3[0] * e1[2],
+                    e3[0] * e1[1] - e3[1] * e1[0]};
+    const double tLo = std::max(-R, -h[0]);
+    if (tLo >= R) return 0.0;
+    auto area = [&](double t) {
+        const double rho = std::sqrt(std::max(0.0, R * R - t * t));
+        if (rho == 0.0) return 0.0;
+        const double L = 1.5 * rho;
+        std::vector<Point2> poly{{-L, -L}, {L, -L}, {L, L}, {-L, L}};
+        for (std::size_t k = 1; k < h.size() && !poly.empty(); ++k)
+        {
+            const double alpha = dot(n[k], e1), beta = dot(n[k], e2);
+            const double gamma = -h[k] - dot(n[k], e3) * t;
+            if (alpha * alpha + beta * beta < 1e-24)
+            {
+                if (gamma > 0.0) return 0.0;  // this wall is parallel to the slice: all or none
+                continue;
+            }
+            poly = clip(poly, alpha, beta, gamma);
+        }
+        double A = 0.0;
+        for (std::size_t k = 0; k < poly.size(); ++k)
+        {
+            A += discTriangleArea(rho, poly[k], poly[(k + 1) % poly.size()]);
+        }
+        return std::max(A, 0.0);
+    };
+    return integrate(area, tLo, R, 1e-10 * ballVolume(R));
+}
+
 // Area of the part of a disc of radius rho with signed coordinate z < -q along a direction.
 double segmentArea(double rho, double q)
 {
@@ -57,38 +200,7 @@ double doublyCutVolume(double R, double h1, double h2, double cosTheta)
         const double rho = std::sqrt(std::max(0.0, R * R - t * t));
         return segmentArea(rho, (h2 - t * cosTheta) / s);
     };
-    // adaptive Simpson on [t0, t1]
-    const double tol = 1e-10 * ballVolume(R);
-    struct Seg { double a, b, fa, fm, fb, whole, tol; int depth; };
-    auto simpson = [](double a, double b, double fa, double fm, double fb) {
-        return (b - a) / 6.0 * (fa + 4.0 * fm + fb);
-    };
-    double total = 0.0;
-    std::vector<Seg> stack;
-    {
-        const double fa = area(t0), fb = area(t1), fm = area(0.5 * (t0 + t1));
-        stack.push_back({t0, t1, fa, fm, fb, simpson(t0, t1, fa, fm, fb), tol, 0});
-    }
-    while (!stack.empty())
-    {
-        const Seg g = stack.back();
-        stack.pop_back();
-        const double m = 0.5 * (g.a + g.b);
-        const double flm = area(0.5 * (g.a + m)), frm = area(0.5 * (m + g.b));
-        const double left = simpson(g.a, m, g.fa, flm, g.fm);
-        const double right = simpson(m, g.b, g.fm, frm, g.fb);
-        const double err = left + right - g.whole;
-        if (g.depth >= 40 || std::abs(err) <= 15.0 * g.tol)
-        {
-            total += left + right + err / 15.0;
-        }
-        else
-        {
-            stack.push_back({g.a, m, g.fa, flm, g.fm, left, 0.5 * g.tol, g.depth + 1});
-            stack.push_back({m, g.b, g.fm, frm, g.fb, right, 0.5 * g.tol, g.depth + 1});
-        }
-    }
-    return total;
+    return integrate(area, t0, t1, 1e-10 * ballVolume(R));
 }
 
 } // namespace
@@ -139,13 +251,8 @@ double clippedSphereVolume(const Vector& x, double R, const std::vector<WallPlan
         n.push_back(nw);
         V -= sphericalCapVolume(R, R - d);
     }
-    for (std::size_t i = 0; i < h.size(); ++i)
-    {
-        for (std::size_t j = i + 1; j < h.size(); ++j)
-        {
-            V += doublyCutVolume(R, h[i], h[j], dot(n[i], n[j]));
-        }
-    }
+    if (h.size() >= 3) return slicedVolume(R, h, n);
+    if (h.size() == 2) V += doublyCutVolume(R, h[0], h[1], dot(n[0], n[1]));
     return std::max(V, 0.0);
 }
 

@@ -43,15 +43,15 @@ double sphericalCapVolume(double R, double h);
 // (e.g. Weisstein, "Sphere-Sphere Intersection", MathWorld).
 double sphereSphereIntersectionVolume(double R, double r, double c);
 
-// Volume of the part of sphere (centre x, radius R) that lies on the fluid side of every wall [m3]:
-//     V = 4/3 pi R^3 - sum_w cap_w + sum_{w<v} V(beyond w and beyond v)
-// The single caps are exact. The pair terms are the volume of the sphere beyond two walls at once
-// (non-zero only where the sphere reaches the walls' intersection line), integrated as slices of
-// circular segments to a relative accuracy of 1e-10 of the ball volume; so the result is exact
-// (to that accuracy) wherever no point of the sphere lies beyond three walls at once. Beyond three
-// walls (a box corner inside the sphere) the triple term is left out: V is then too large by the
-// volume beyond all three walls (at most 1/8 of the ball for three orthogonal walls through the
-// centre, in practice much less). Centres beyond a wall are allowed (the result may then be 0).
+// Volume of the part of sphere (centre x, radius R) that lies on the fluid side of every wall [m3].
+//  - no wall cuts it: 4/3 pi R^3;
+//  - one wall: the ball minus the cap beyond it (exact);
+//  - two walls: the ball minus both caps plus the volume beyond both at once (non-zero only where
+//    the sphere reaches the walls' intersection line), integrated as slices of circular segments;
+//  - three or more (a box corner, or the seed's slab near its bottom): slices normal to one wall,
+//    each an exact disc-polygon intersection area, integrated.
+// Integrals by adaptive Simpson to 1e-10 of the ball's volume. Centres beyond a wall are allowed
+// (the result may then be 0).
 double clippedSphereVolume(const Vector& x, double R, const std::vector<WallPlane>& walls);
 
 } // namespace exchange

@@ -84,6 +84,31 @@ TEST(SphereGeometry, twoWallsOffCentreAgainstMonteCarlo)
     EXPECT_GT(std::abs(capsOnly - mc), 10.0 * se);
 }
 
+TEST(SphereGeometry, threeAndFourWalls)
+{
+    const Vector o{0.0, 0.0, 0.0};
+    const double V = ballVolume(1.0);
+    // three orthogonal walls through the centre: an octant (slices integrated to 1e-10)
+    EXPECT_NEAR(clippedSphereVolume(o, 1.0, {{o, {1, 0, 0}}, {o, {0, 1, 0}}, {o, {0, 0, 1}}}),
+                V / 8, 1e-9 * V);
+    // the seed's slab near its bottom corner, scaled to a unit REV: front and back walls
+    // 1/3 apart (1.5 mm slab, REV 4.5 mm), a side wall at 0.25 and the bottom at 0.2 from the
+    // centre. Against Monte Carlo (2e6 points, 4 standard errors).
+    const std::vector<WallPlane> walls{{{0, -1.0 / 6, 0}, {0, 1, 0}}, {{0, 1.0 / 6, 0}, {0, -1, 0}},
+                                       {{-0.25, 0, 0}, {1, 0, 0}}, {{0, 0, -0.2}, {0, 0, 1}}};
+    std::mt19937_64 gen(17);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const int n = 2000000;
+    int in = 0;
+    for (int k = 0; k < n; ++k)
+    {
+        const double x = u(gen), y = u(gen), z = u(gen);
+        if (x * x + y * y + z * z <= 1.0 && std::abs(y) <= 1.0 / 6 && x >= -0.25 && z >= -0.2) ++in;
+    }
+    const double p = double(in) / n;
+    EXPECT_NEAR(clippedSphereVolume(o, 1.0, walls), 8.0 * p, 4.0 * 8.0 * std::sqrt(p * (1 - p) / n));
+}
+
 TEST(REVVoidFraction, oneParticleAlone)
 {
     const std::vector<Vector> x{{0.1, 0.2, 0.3}};
@@ -170,10 +195,11 @@ void randomPack(double L, double rMin, double rMax, std::size_t nTarget, unsigne
     }
 }
 
-// Monte Carlo porosity of the REV of particle i on the fluid side of walls x >= 0 and z >= 0
-// (if clip), with its standard error.
+// Monte Carlo porosity of the REV of particle i on the fluid side of the walls, with its
+// standard error.
 void monteCarlo(const std::vector<Vector>& x, const std::vector<double>& r, std::size_t i,
-                double R, bool clip, int n, unsigned seed, double& eps, double& se)
+                double R, const std::vector<WallPlane>& walls, int n, unsigned seed, double& eps,
+                double& se)
 {
     std::vector<std::size_t> near;
     for (std::size_t j = 0; j < x.size(); ++j)
@@ -185,7 +211,13 @@ void monteCarlo(const std::vector<Vector>& x, const std::vector<double>& r, std:
     {
         const Vector p{x[i][0] + u(gen), x[i][1] + u(gen), x[i][2] + u(gen)};
         if (dist(p, x[i]) > R) continue;
-        if (clip && (p[0] < 0.0 || p[2] < 0.0)) continue;
+        bool fluid = true;
+        for (const WallPlane& w : walls)
+        {
+            fluid = fluid && w.normal[0] * (p[0] - w.point[0]) + w.normal[1] * (p[1] - w.point[1])
+                           + w.normal[2] * (p[2] - w.point[2]) >= 0.0;
+        }
+        if (!fluid) continue;
         ++in;
         for (std::size_t j : near)
         {
@@ -212,15 +244,20 @@ TEST(REVVoidFraction, randomPacksAgainstMonteCarlo)
     randomPack(L, 0.5e-3, 0.9e-3, 1400, 11, x, r);
     ASSERT_GT(x.size(), 800u);
     const std::vector<WallPlane> walls{{{0, 0, 0}, {1, 0, 0}}, {{0, 0, 0}, {0, 0, 1}}};
+    const std::vector<WallPlane> box{{{0, 0, 0}, {1, 0, 0}}, {{0, 0, 0}, {0, 1, 0}},
+                                     {{0, 0, 0}, {0, 0, 1}}};
     const auto epsFree = revVoidFraction({x, r}, {R});
     const auto epsWall = revVoidFraction({x, r}, {R}, walls);
+    const auto epsBox = revVoidFraction({x, r}, {R}, box);
     // particles to check: the one closest to the x = z = 0 edge, one near the z = 0 wall only,
-    // and three in the bulk
+    // and three in the bulk; with three walls, the one closest to the corner
     std::vector<std::size_t> pick;
-    std::size_t edge = 0, wall = 0;
+    std::size_t edge = 0, wall = 0, corner = 0;
     for (std::size_t i = 0; i < x.size(); ++i)
     {
         if (std::hypot(x[i][0], x[i][2]) < std::hypot(x[edge][0], x[edge][2])) edge = i;
+        if (std::hypot(x[i][0], x[i][1], x[i][2]) < std::hypot(x[corner][0], x[corner][1], x[corner][2]))
+            corner = i;
         if (x[i][0] > 0.5 * L && x[i][2] < x[wall][2] + (x[wall][0] > 0.5 * L ? 0.0 : 1.0)) wall = i;
     }
     pick.push_back(edge);
@@ -236,13 +273,18 @@ TEST(REVVoidFraction, randomPacksAgainstMonteCarlo)
     {
         double eMC, se;
         // 4 standard errors: fixed seeds, each check has a 6e-5 chance to fail at random
-        monteCarlo(x, r, i, R, true, 400000, seed++, eMC, se);
+        monteCarlo(x, r, i, R, walls, 400000, seed++, eMC, se);
         EXPECT_NEAR(epsWall[i], eMC, 4.0 * se) << "particle " << i << " with walls";
-        monteCarlo(x, r, i, R, false, 400000, seed++, eMC, se);
+        monteCarlo(x, r, i, R, {}, 400000, seed++, eMC, se);
         EXPECT_NEAR(epsFree[i], eMC, 4.0 * se) << "particle " << i << " without walls";
         std::printf("particle %zu at (%.2f %.2f %.2f) mm: eps %.4f (walls %.4f), MC +- %.1e\n",
                     i, x[i][0] * 1e3, x[i][1] * 1e3, x[i][2] * 1e3, epsFree[i], epsWall[i], se);
     }
+    double eMC, se;
+    monteCarlo(x, r, corner, R, box, 400000, seed++, eMC, se);
+    EXPECT_NEAR(epsBox[corner], eMC, 4.0 * se) << "particle " << corner << " in the corner";
+    std::printf("corner particle %zu at (%.2f %.2f %.2f) mm: eps %.4f, MC %.4f +- %.1e\n", corner,
+                x[corner][0] * 1e3, x[corner][1] * 1e3, x[corner][2] * 1e3, epsBox[corner], eMC, se);
 }
 
 TEST(REVVoidFraction, cellListMatchesBruteForce)
