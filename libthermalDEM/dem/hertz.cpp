@@ -3,6 +3,9 @@
 #include "common/error.hpp"
 
 #include <cmath>
+#include <map>
+#include <mutex>
+#include <utility>
 
 namespace thermalDEM {
 
@@ -125,6 +128,14 @@ double calibratedDampingRatio(double e, bool clipped)
         throw InputError("restitution calibration", "e", str(e), "0 < e <= 1");
     }
     if (e == 1) return 0;
+    // The answer depends on (e, clipped) only: remember it (a bisection costs ~30 ms).
+    static std::mutex lock;
+    static std::map<std::pair<double, bool>, double> known;
+    {
+        std::lock_guard<std::mutex> g(lock);
+        auto it = known.find({e, clipped});
+        if (it != known.end()) return it->second;
+    }
     // realisedRestitution falls monotonically with |beta|; with clipping, e = 0.1 needs
     // |beta| > 1, so the bracket is widened until it holds the root.
     double lo = 0, hi = 1;
@@ -139,7 +150,10 @@ double calibratedDampingRatio(double e, bool clipped)
         if (realisedRestitution(mid, clipped) > e) lo = mid;
         else hi = mid;
     }
-    return 0.5 * (lo + hi);
+    const double b = 0.5 * (lo + hi);
+    std::lock_guard<std::mutex> g(lock);
+    known[{e, clipped}] = b;
+    return b;
 }
 
 } // namespace thermalDEM
