@@ -1,16 +1,17 @@
-// UEqn.H: momentum predictor
-// Reads:  U, phi, p, turbulence, MRF, fvOptions, pimple
+// UEqn.H: momentum predictor of the volume-averaged fluid (model A, see README)
+//     d(alpha U)/dt + div(alphaPhi U) - div(alpha nuEff grad U ...)
+//         = -alpha grad p + (Fd - Kd U)/rho
+// Reads:  U, p, alpha, alphaPhi, rhoF, turbulence, fvOptions, pimple,
+//         cloud.Kd() (implicit drag coefficient), cloud.Fd() (explicit drag)
 // Makes:  tUEqn (the momentum matrix, used by pEqn.H); solves for U if momentumPredictor
-
-MRF.correctBoundaryVelocity(U);
 
 tmp<fvVectorMatrix> tUEqn
 (
-    fvm::ddt(U) + fvm::div(phi, U)
-  + MRF.DDt(U)
-  + turbulence->divDevReff(U)
+    fvm::ddt(alpha, U) + fvm::div(alphaPhi, U)
+  + turbulence->divDevRhoReff(U)
  ==
-    fvOptions(U)
+    cloud.Fd()/rhoF - fvm::Sp(cloud.Kd()/rhoF, U)
+  + fvOptions(U)
 );
 fvVectorMatrix& UEqn = tUEqn.ref();
 
@@ -20,7 +21,7 @@ fvOptions.constrain(UEqn);
 
 if (pimple.momentumPredictor())
 {
-    solve(UEqn == -fvc::grad(p));
+    solve(UEqn == -alpha*fvc::grad(p));
 
     fvOptions.correct(U);
 }

@@ -1,16 +1,18 @@
 // createFields.H
-// Reads:  0/p, 0/U, constant/transportProperties, constant/turbulenceProperties,
-//         fvSolution PIMPLE{pRefCell, pRefValue}, system/fvOptions (optional)
-// Makes:  p, U, phi, pRefCell, pRefValue, laminarTransport, turbulence, MRF, fvOptions
+// Reads:  0/p, 0/U, 0/T (optional: no T, no energy equation), constant/g (optional),
+//         constant/transportProperties (nu; rho, Cp, kappa with T), constant/turbulenceProperties,
+//         constant/thermalDEMProperties (optional: none, no particles), fvOptions (optional)
+// Makes:  p, U, phi, Tptr, g, fluid, cloud, alpha (reference to the cloud's fluid fraction),
+//         alphaf, alphaPhi, laminarTransport, turbulence, fvOptions
 
-Info<< "Reading field p\n" << endl;
+Info<< "Reading field p (kinematic, without the hydrostatic head)\n" << endl;
 volScalarField p
 (
     IOobject("p", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
     mesh
 );
 
-Info<< "Reading field U\n" << endl;
+Info<< "Reading field U (interstitial fluid velocity)\n" << endl;
 volVectorField U
 (
     IOobject("U", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
@@ -26,10 +28,51 @@ mesh.setFluxRequired(p.name());
 
 singlePhaseTransportModel laminarTransport(U, phi);
 
-autoPtr<incompressible::turbulenceModel> turbulence
+// Energy: solved when 0/T exists
+autoPtr<volScalarField> Tptr;
+{
+    IOobject Tio("T", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE);
+    if (Tio.typeHeaderOk<volScalarField>(true))
+    {
+        Info<< "Reading field T (fluid temperature)\n" << endl;
+        Tptr.reset(new volScalarField(Tio, mesh));
+    }
+}
+
+thermalDEMCloud::fluidProperties fluid;
+fluid.nu = laminarTransport.nu()().weightedAverage(mesh.V()).value();
+fluid.rho =
+    dimensionedScalar("rho", dimDensity, laminarTransport.getOrDefault<scalar>("rho", 1)).value();
+if (Tptr.valid())
+{
+    fluid.rho = laminarTransport.get<scalar>("rho");
+    fluid.Cp = laminarTransport.get<scalar>("Cp");
+    fluid.kappa = laminarTransport.get<scalar>("kappa");
+}
+const dimensionedScalar rhoF("rho", dimDensity, fluid.rho);
+const scalar Prt = laminarTransport.getOrDefault<scalar>("Prt", 0.85);
+
+Info<< "Reading g (optional, zero without constant/g)\n" << endl;
+uniformDimensionedVectorField g
 (
-    incompressible::turbulenceModel::New(U, phi, laminarTransport)
+    IOobject("g", runTime.constant(), mesh, IOobject::READ_IF_PRESENT, IOobject::NO_WRITE),
+    dimensionedVector(dimAcceleration, Zero)
 );
 
-#include "createMRF.H"
+thermalDEMCloud cloud(U, p, Tptr.get(), fluid, g);
+
+const volScalarField& alpha = cloud.alpha();
+surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
+surfaceScalarField alphaPhi("alphaPhi", alphaf*phi);
+
+autoPtr<PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>> turbulence
+(
+    PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>::New
+    (
+        alpha, U, alphaPhi, phi, laminarTransport
+    )
+);
+
 #include "createFvOptions.H"
+
+bedReport bed(mesh, fluid.rho*fluid.Cp);

@@ -1,31 +1,21 @@
-// pEqn.H: pressure corrector
-// Reads:  tUEqn/UEqn (from UEqn.H), U, phi, p, pRefCell, pRefValue, MRF, fvOptions, pimple
-// Writes: p, phi (conservative flux), U (corrected)
+// pEqn.H: pressure corrector with the fluid fraction in continuity,
+//     d(alpha)/dt + div(alphaf phi) = 0
+// Reads:  tUEqn/UEqn (from UEqn.H), U, phi, p, alpha, alphaf, pRefCell, pRefValue, fvOptions
+// Writes: p, phi, alphaPhi (conservative fluxes), U (corrected)
 
 volScalarField rAU(1.0/UEqn.A());
+surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
 surfaceScalarField phiHbyA
 (
     "phiHbyA",
     fvc::flux(HbyA)
-  + MRF.zeroFilter(fvc::interpolate(rAU)*fvc::ddtCorr(U, phi))
+  + alphaf*rAUf*fvc::ddtCorr(U, phi)
 );
-
-MRF.makeRelative(phiHbyA);
 
 if (p.needReference())
 {
     adjustPhi(phiHbyA, U, p);
-}
-
-tmp<volScalarField> rAtU(rAU);
-
-if (pimple.consistent())
-{
-    rAtU = 1.0/max(1.0/rAU - UEqn.H1(), 0.1/rAU);
-    phiHbyA +=
-        fvc::interpolate(rAtU() - rAU)*fvc::snGrad(p)*mesh.magSf();
-    HbyA -= (rAU - rAtU())*fvc::grad(p);
 }
 
 if (pimple.nCorrPISO() <= 1)
@@ -34,13 +24,15 @@ if (pimple.nCorrPISO() <= 1)
 }
 
 // Update the pressure BCs to ensure flux consistency
-constrainPressure(p, U, phiHbyA, rAtU(), MRF);
+constrainPressure(p, U, phiHbyA, surfaceScalarField(alphaf*rAUf));
 
 while (pimple.correctNonOrthogonal())
 {
     fvScalarMatrix pEqn
     (
-        fvm::laplacian(rAtU(), p) == fvc::div(phiHbyA)
+        fvm::laplacian(alphaf*alphaf*rAUf, p)
+     ==
+        fvc::ddt(alpha) + fvc::div(alphaf*phiHbyA)
     );
 
     pEqn.setReference(pRefCell, pRefValue);
@@ -49,14 +41,15 @@ while (pimple.correctNonOrthogonal())
 
     if (pimple.finalNonOrthogonalIter())
     {
-        phi = phiHbyA - pEqn.flux();
+        phi = phiHbyA - pEqn.flux()/alphaf;
+        alphaPhi = alphaf*phi;
     }
 }
 
-#include "continuityErrs.H"
+#include "continuityErrors.H"
 
 p.relax();
 
-U = HbyA - rAtU*fvc::grad(p);
+U = HbyA - rAU*alpha*fvc::grad(p);
 U.correctBoundaryConditions();
 fvOptions.correct(U);

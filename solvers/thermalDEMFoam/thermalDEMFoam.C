@@ -3,29 +3,34 @@ Application
     thermalDEMFoam
 
 Description
-    Transient incompressible solver for a fluid carrying a cloud of DEM
-    particles, PIMPLE pressure-velocity coupling.
+    Transient incompressible solver for a fluid and a cloud of DEM particles
+    that exchange momentum and heat with it (thermal CFD-DEM).
 
-    Stage 1 (this version): the fluid side only, pimpleFoam's algorithm on a
-    static mesh, built by this project against Debian's OpenFOAM v1912. With
-    no particles it reproduces pimpleFoam; the cloud step, the fluid fraction
-    and the exchange source terms arrive with the coupled solver.
+    The fluid is volume-averaged (fluid fraction alpha, interstitial velocity
+    U, "model A": the pressure gradient is shared between fluid and particles)
+    and solved with PIMPLE; the particles are moved, collided and heated by
+    libthermalDEM, N = deltaT/demDeltaT sub-steps per fluid step. Without
+    constant/thermalDEMProperties there are no particles and the solver is
+    pimpleFoam on a static mesh; without 0/T there is no energy equation.
 
-    Derived from OpenFOAM's pimpleFoam (GPL v3, OpenCFD Ltd.).
+    Derived from OpenFOAM's pimpleFoam and DPMFoam (GPL v3, OpenCFD Ltd.).
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "singlePhaseTransportModel.H"
-#include "turbulentTransportModel.H"
+#include "PhaseIncompressibleTurbulenceModel.H"
 #include "pimpleControl.H"
 #include "fvOptions.H"
+
+#include "thermalDEMCloud.H"
+#include "bedReport.H"
 
 int main(int argc, char *argv[])
 {
     argList::addNote
     (
         "Transient incompressible solver for a fluid and a cloud of DEM particles"
-        " (thermalDEMFoam)."
+        " exchanging momentum and heat with it (thermal CFD-DEM)."
     );
 
     #include "postProcess.H"
@@ -42,8 +47,12 @@ int main(int argc, char *argv[])
     #include "setInitialDeltaT.H"
 
     turbulence->validate();
+    bed.write(cloud, Tptr.get(), 0);
 
     Info<< "\nStarting time loop\n" << endl;
+
+    const scalar clock0 = runTime.elapsedClockTime();
+    const scalar simTime0 = runTime.value();
 
     while (runTime.run())
     {
@@ -55,6 +64,12 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
+        // Particles -> cells: fluid fraction and exchange coefficients
+        cloud.prepare(runTime.deltaTValue());
+        alphaf = fvc::interpolate(alpha);
+        alphaPhi = alphaf*phi;
+
+        cloud.clock().start(phaseClock::fluid);
         while (pimple.loop())
         {
             #include "UEqn.H"
@@ -71,11 +86,25 @@ int main(int argc, char *argv[])
             }
         }
 
-        runTime.write();
+        #include "TEqn.H"
+        cloud.clock().stop();
 
-        runTime.printExecutionTime(Info);
+        // Cells -> particles: the DEM sub-steps
+        cloud.evolve(runTime.deltaTValue());
+        bed.write(cloud, Tptr.get(), runTime.deltaTValue());
+
+        cloud.clock().start(phaseClock::output);
+        if (runTime.writeTime())
+        {
+            cloud.writeParticles();
+        }
+        runTime.write();
+        cloud.clock().stop();
+
+        #include "reportProgress.H"
     }
 
+    cloud.clock().print(Info);
     Info<< "End\n" << endl;
 
     return 0;

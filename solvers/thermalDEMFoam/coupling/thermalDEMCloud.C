@@ -1,0 +1,746 @@
+#include "thermalDEMCloud.H"
+
+#include "wallPolyPatch.H"
+#include "vectorIOField.H"
+#include "scalarIOField.H"
+#include "passiveParticleCloud.H"
+#include "labelIOField.H"
+
+#include "common/error.hpp"
+#include "exchange/particleForces.hpp"
+#include "exchange/revVoidFraction.hpp"
+
+#include <cmath>
+#include <sstream>
+
+// * * * * * * * * * * * * * * * Local helpers  * * * * * * * * * * * * * * //
+
+namespace
+{
+
+thermalDEM::Vec3 toVec3(const Foam::vector& v) { return {v.x(), v.y(), v.z()}; }
+Foam::vector toVector(const thermalDEM::Vec3& v) { return Foam::vector(v.x, v.y, v.z); }
+thermalDEM::exchange::Vector toArray(const thermalDEM::Vec3& v) { return {v.x, v.y, v.z}; }
+
+// A word keyword whose value must be one of a library Selector's names.
+template<class Value>
+Value selectFrom
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const thermalDEM::Selector<Value>& models,
+    const Foam::word& deflt = Foam::word::null
+)
+{
+    const Foam::word name =
+        deflt.empty() ? dict.get<Foam::word>(key) : dict.getOrDefault<Foam::word>(key, deflt);
+    try
+    {
+        return models.select(name);
+    }
+    catch (const thermalDEM::InputError&)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown " << key << " " << name << nl
+            << "    Valid " << key << "s are: " << models.names() << nl
+            << Foam::exit(Foam::FatalIOError);
+    }
+    return models.select(name);   // not reached
+}
+
+} // namespace
+
+
+// * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * //
+
+Foam::thermalDEMCloud::thermalDEMCloud
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    const volScalarField* T,
+    const fluidProperties& fluid,
+    const uniformDimensionedVectorField& g
+)
+:
+    mesh_(U.mesh()),
+    U_(U),
+    p_(p),
+    T_(T),
+    fluid_(fluid),
+    g_(g.value()),
+    active_
+    (
+        IOobject
+        (
+            "thermalDEMProperties", mesh_.time().constant(), mesh_, IOobject::MUST_READ
+        ).typeHeaderOk<IOdictionary>(true)
+    ),
+    alpha_
+    (
+        IOobject
+        (
+            "alpha", mesh_.time().timeName(), mesh_, IOobject::NO_READ,
+            active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+        ),
+        mesh_,
+        dimensionedScalar("one", dimless, 1),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    Kd_
+    (
+        IOobject
+        (
+            "dragCoefficient", mesh_.time().timeName(), mesh_, IOobject::NO_READ,
+            active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+        ),
+        mesh_,
+        dimensionedScalar(dimDensity/dimTime, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    Fd_
+    (
+        IOobject
+        (
+            "dragSource", mesh_.time().timeName(), mesh_, IOobject::NO_READ,
+            active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+        ),
+        mesh_,
+        dimensionedVector(dimForce/dimVolume, Zero),
+        zeroGradientFvPatchVectorField::typeName
+    ),
+    KT_
+    (
+        IOobject
+        (
+            "heatExchangeCoefficient", mesh_.time().timeName(), mesh_, IOobject::NO_READ,
+            active_ && T_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+        ),
+        mesh_,
+        dimensionedScalar(dimPower/dimVolume/dimTemperature, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    KTTp_
+    (
+        IOobject
+        (
+            "particleHeatSource", mesh_.time().timeName(), mesh_, IOobject::NO_READ,
+            active_ && T_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+        ),
+        mesh_,
+        dimensionedScalar(dimPower/dimVolume, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    )
+{
+    if (!active_)
+    {
+        Info<< "thermalDEM: no constant/thermalDEMProperties, no particles:"
+            << " the fluid is solved alone (alpha = 1)" << nl << endl;
+        return;
+    }
+
+    dict_.reset
+    (
+        new IOdictionary
+        (
+            IOobject
+            (
+                "thermalDEMProperties", mesh_.time().constant(), mesh_,
+                IOobject::MUST_READ, IOobject::NO_WRITE
+            )
+        )
+    );
+    search_.reset(new meshSearch(mesh_));
+
+    readSettings();
+    buildSystem();
+
+    // Initial state: void fraction and coefficients for the first step
+    locate();
+    voidFraction();
+}
+
+
+// * * * * * * * * * * * * * * * Set-up  * * * * * * * * * * * * * * * * * //
+
+void Foam::thermalDEMCloud::fail(const std::string& msg) const
+{
+    FatalIOErrorInFunction(dict_())
+        << msg.c_str() << nl << exit(FatalIOError);
+    std::abort();
+}
+
+
+void Foam::thermalDEMCloud::readSettings()
+{
+    const dictionary& d = dict_();
+    using namespace thermalDEM::exchange;
+
+    cloudName_ = d.getOrDefault<word>("cloudName", "thermalDEMCloud");
+    demDeltaT_ = d.get<scalar>("demDeltaT");
+    if (!(demDeltaT_ > 0))
+    {
+        FatalIOErrorInFunction(d)
+            << "demDeltaT " << demDeltaT_ << " is not valid; expected a time step > 0 [s]"
+            << nl << exit(FatalIOError);
+    }
+    alphaMin_ = d.getOrDefault<scalar>("alphaMin", 0.2);
+
+    drag_ = selectFrom(d, "dragModel", dragLaws());
+    const word dragName = d.get<word>("dragModel");
+    const dictionary& dragDict = d.optionalSubDict(dragName + "Coeffs");
+    dragCoeffs_.chi = dragDict.getOrDefault<scalar>("chi", dragCoeffs_.chi);
+    Info<< "thermalDEM: dragModel " << dragName << " (chi " << dragCoeffs_.chi << ")" << nl;
+
+    nusselt_ = selectFrom(d, "convectionModel", convectionLaws(), "Gunn");
+    mapping_ = selectFrom(d, "cellVoidFraction", cellMappings(), "centre");
+
+    const word pvf = d.getOrDefault<word>("particleVoidFraction", "cell");
+    if (pvf == "REV")
+    {
+        revVoidFraction_ = true;
+        revRadius_ = d.subDict("REVCoeffs").get<scalar>("radius");
+    }
+    else if (pvf != "cell")
+    {
+        FatalIOErrorInFunction(d)
+            << "Unknown particleVoidFraction " << pvf << nl
+            << "    Valid particleVoidFractions are: (REV cell)" << nl << exit(FatalIOError);
+    }
+    Info<< "thermalDEM: convectionModel " << d.getOrDefault<word>("convectionModel", "Gunn")
+        << ", cellVoidFraction " << d.getOrDefault<word>("cellVoidFraction", "centre")
+        << ", particleVoidFraction " << pvf << ", alphaMin " << alphaMin_ << nl;
+}
+
+
+void Foam::thermalDEMCloud::buildSystem()
+{
+    const dictionary& d = dict_();
+
+    // Materials, in the order written
+    thermalDEM::MaterialTable mats;
+    const dictionary& matDict = d.subDict("materials");
+    for (const entry& e : matDict)
+    {
+        if (!e.isDict()) continue;
+        const dictionary& m = e.dict();
+        thermalDEM::Material mat;
+        mat.name = e.keyword();
+        mat.E = m.get<scalar>("E");
+        mat.Ereal = m.getOrDefault<scalar>("Ereal", 0);
+        mat.nu = m.get<scalar>("nu");
+        mat.rho = m.get<scalar>("rho");
+        mat.e = m.get<scalar>("e");
+        mat.mu = m.get<scalar>("mu");
+        mat.muRoll = m.getOrDefault<scalar>("muRoll", 0);
+        mat.lambda = m.get<scalar>("lambda");
+        mat.cp = m.get<scalar>("Cp");
+        mats.add(mat);
+    }
+    if (mats.size() == 0)
+    {
+        FatalIOErrorInFunction(matDict)
+            << "no material defined in materials { <name> { E; nu; rho; e; mu; lambda; Cp; } }"
+            << nl << exit(FatalIOError);
+    }
+
+    thermalDEM::DEMSettings s;
+    s.dt = demDeltaT_;
+    s.gravity = toVec3(g_);
+    s.skin = d.getOrDefault<scalar>("skin", 0);
+    s.rollingFriction = d.getOrDefault<bool>("rollingFriction", false);
+    s.conduction = d.getOrDefault<bool>("conduction", true);
+    s.conductionCorrection = d.getOrDefault<word>("conductionCorrection", "none");
+    s.temperatureIntegrator = d.getOrDefault<word>("temperatureIntegrator", "exponential");
+    s.frictionalHeating = d.getOrDefault<bool>("frictionalHeating", false);
+    s.impactHeating = d.getOrDefault<bool>("impactHeating", false);
+    s.maxImpactSpeed = d.getOrDefault<scalar>("maxImpactSpeed", 0);
+    s.allowUnstableTimeStep = d.getOrDefault<bool>("allowUnstableTimeStep", false);
+    s.log = [](const std::string& line) { Info<< "thermalDEM: " << line.c_str() << nl; };
+
+    try
+    {
+        sys_.reset(new thermalDEM::System(mats, s));
+        addWalls();
+        addParticles();
+        sys_->initialise();
+    }
+    catch (const thermalDEM::InputError& err)
+    {
+        fail(err.what());
+    }
+    catch (const std::exception& err)
+    {
+        fail(err.what());
+    }
+
+    const auto& P = sys_->particles();
+    cell_.assign(P.size(), -1);
+    Info<< "thermalDEM: " << P.nOwned << " particles, " << sys_->meshes().size()
+        << " wall patches, demDeltaT " << demDeltaT_ << nl << endl;
+}
+
+
+void Foam::thermalDEMCloud::addWalls()
+{
+    const dictionary& wallsDict = dict_().subDict("walls");
+    const auto& mats = sys_->materials();
+
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        if (!isA<wallPolyPatch>(pp)) continue;
+
+        const dictionary* wd = wallsDict.findDict(pp.name(), keyType::REGEX);
+        if (!wd)
+        {
+            FatalIOErrorInFunction(wallsDict)
+                << "wall patch " << pp.name() << " has no entry in walls {}" << nl
+                << "    Give it one: " << pp.name()
+                << " { material <name>; rigid yes; thermal adiabatic; }"
+                << " or thermal fixedTemperature; T <K>;" << nl
+                << "    Wall patches of this mesh need entries (regular expressions allowed)"
+                << nl << exit(FatalIOError);
+        }
+
+        thermalDEM::TriangleWall w;
+        w.name = pp.name();
+        const word matName = wd->get<word>("material");
+        w.material = mats.index(matName);
+        if (w.material < 0)
+        {
+            FatalIOErrorInFunction(*wd)
+                << "unknown material " << matName << " for wall " << pp.name() << nl
+                << "    Valid materials are: " << dict_().subDict("materials").sortedToc()
+                << nl << exit(FatalIOError);
+        }
+        w.rigid = wd->getOrDefault<bool>("rigid", true);
+        const word thermal = wd->getOrDefault<word>("thermal", "adiabatic");
+        if (thermal == "fixedTemperature")
+        {
+            w.thermal.adiabatic = false;
+            w.thermal.T = wd->get<scalar>("T");
+        }
+        else if (thermal != "adiabatic")
+        {
+            FatalIOErrorInFunction(*wd)
+                << "Unknown thermal " << thermal << " for wall " << pp.name() << nl
+                << "    Valid thermals are: (adiabatic fixedTemperature)" << nl
+                << exit(FatalIOError);
+        }
+
+        // The patch's faces, fan-triangulated from their first point
+        const pointField& pts = pp.localPoints();
+        for (const point& x : pts) w.vertices.push_back(toVec3(x));
+        for (const face& f : pp.localFaces())
+        {
+            for (label k = 1; k + 1 < f.size(); ++k)
+            {
+                w.triangles.push_back({int(f[0]), int(f[k]), int(f[k + 1])});
+            }
+        }
+        sys_->addWall(w);
+    }
+}
+
+
+void Foam::thermalDEMCloud::addParticles()
+{
+    const dictionary& pd = dict_().subDict("particles");
+    const auto& mats = sys_->materials();
+    const word matName = pd.get<word>("material");
+    const int material = mats.index(matName);
+    if (material < 0)
+    {
+        FatalIOErrorInFunction(pd)
+            << "unknown material " << matName << nl
+            << "    Valid materials are: " << dict_().subDict("materials").sortedToc()
+            << nl << exit(FatalIOError);
+    }
+
+    // Restart: the particles written at the start time, else the initial positions file
+    vectorField x, v, omega;
+    scalarField d, T;
+    labelList id;
+    const fileName cloudDir =
+        mesh_.time().path()/mesh_.time().timeName()/cloud::prefix/cloudName_;
+    if (isFile(cloudDir/"positions") || isFile(cloudDir/"coordinates"))
+    {
+        passiveParticleCloud c(mesh_, cloudName_, false);
+        x.setSize(c.size());
+        label i = 0;
+        for (const passiveParticle& pp : c) x[i++] = pp.position();
+        auto read = [&](const word& name) { return IOobject(name, mesh_.time().timeName(), c,
+            IOobject::MUST_READ, IOobject::NO_WRITE); };
+        v = vectorIOField(read("U"));
+        omega = vectorIOField(read("omega"));
+        d = scalarIOField(read("d"));
+        T = scalarIOField(read("T"));
+        id = labelIOField(read("id"));
+        Info<< "thermalDEM: restarting " << x.size() << " particles from " << cloudDir << nl;
+    }
+    else
+    {
+        const word file = pd.get<word>("positionsFile");
+        vectorIOField pos
+        (
+            IOobject(file, mesh_.time().constant(), mesh_, IOobject::MUST_READ)
+        );
+        x = pos;
+        v.setSize(x.size(), Zero);
+        omega.setSize(x.size(), Zero);
+        d.setSize(x.size(), pd.get<scalar>("d"));
+        T.setSize(x.size(), pd.get<scalar>("T"));
+        id = identity(x.size());
+    }
+
+    for (label i = 0; i < x.size(); ++i)
+    {
+        thermalDEM::ParticleInit pi;
+        pi.gid = id[i];
+        pi.x = toVec3(x[i]);
+        pi.v = toVec3(v[i]);
+        pi.omega = toVec3(omega[i]);
+        pi.radius = 0.5*d[i];
+        pi.T = T[i];
+        pi.material = material;
+        sys_->addParticle(pi);
+    }
+}
+
+
+// * * * * * * * * * * * * * * Coupling phases  * * * * * * * * * * * * * * //
+
+void Foam::thermalDEMCloud::locate()
+{
+    clock_.start(phaseClock::locate);
+    const auto& P = sys_->particles();
+    cell_.resize(P.nOwned, -1);
+
+    label nOutside = 0;
+    std::ostringstream first;
+    for (std::size_t i = 0; i < P.nOwned; ++i)
+    {
+        const point x = toVector(P.x[i]);
+        label c = cell_[i] >= 0 ? search_->findCell(x, cell_[i]) : -1;
+        if (c < 0) c = search_->findCell(x, -1);       // lost the walk: tree search
+        cell_[i] = c;
+        if (c < 0)
+        {
+            if (nOutside < 5) first << " " << P.gid[i];
+            ++nOutside;
+        }
+    }
+    clock_.stop();
+
+    if (nOutside)
+    {
+        const_cast<Time&>(mesh_.time()).writeNow();
+        FatalErrorInFunction
+            << nOutside << " particles are outside the mesh at t = "
+            << mesh_.time().timeName() << " (first ids:" << first.str().c_str() << ")."
+            << nl << "    The last time step was written." << nl << exit(FatalError);
+    }
+}
+
+
+void Foam::thermalDEMCloud::voidFraction()
+{
+    clock_.start(phaseClock::voidFraction);
+    using namespace thermalDEM::exchange;
+    const auto& P = sys_->particles();
+    const std::size_t n = P.nOwned;
+
+    std::vector<thermalDEM::exchange::Vector> centres(n);
+    for (std::size_t i = 0; i < n; ++i) centres[i] = toArray(P.x[i]);
+    const SphereSet spheres(centres.data(), P.radius.data(), n);
+
+    // The mapping asks for each particle's centre first (then, for divided, its 28 other
+    // points): answer centres from the walk just done, other points by walking from there.
+    std::size_t next = 0;
+    label seed = -1;
+    CellLocator locator = [&](const thermalDEM::exchange::Vector& q) -> long
+    {
+        if (next < n && q == centres[next])
+        {
+            seed = cell_[next++];
+            return seed;
+        }
+        const point x(q[0], q[1], q[2]);
+        label c = seed >= 0 ? search_->findCell(x, seed) : search_->findCell(x, -1);
+        return c;
+    };
+    map_ = mapping_(spheres, locator);
+
+    const scalarField& V = mesh_.V();
+    const std::vector<double> cellV(V.begin(), V.end());
+    const std::vector<double> a = cellVoidFraction(map_, spheres, cellV);
+
+    scalar aMin = 1;
+    label cMin = -1;
+    forAll(alpha_, c)
+    {
+        alpha_[c] = a[c];
+        if (a[c] < aMin) { aMin = a[c]; cMin = c; }
+    }
+    alpha_.correctBoundaryConditions();
+
+    // Each particle's own void fraction: the seed's REV, or its cells' alpha
+    eps_.assign(n, 1);
+    if (revVoidFraction_)
+    {
+        eps_ = revVoidFraction(spheres, REVSettings{revRadius_});
+    }
+    else
+    {
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            double e = 0;
+            for (std::size_t k = map_.offset[i]; k < map_.offset[i + 1]; ++k)
+            {
+                e += map_.weight[k]*alpha_[map_.cell[k]];
+            }
+            eps_[i] = map_.offset[i + 1] > map_.offset[i] ? e : 1;
+        }
+    }
+    for (double& e : eps_) e = std::max(e, double(alphaMin_));
+    clock_.stop();
+
+    if (aMin < alphaMin_)
+    {
+        const_cast<Time&>(mesh_.time()).writeNow();
+        FatalErrorInFunction
+            << "fluid fraction " << aMin << " in cell " << cMin << " at "
+            << mesh_.C()[cMin] << " is below alphaMin " << alphaMin_
+            << " (constant/thermalDEMProperties) at t = " << mesh_.time().timeName() << nl
+            << "    Use larger cells or cellVoidFraction divided; the last time step"
+            << " was written." << nl << exit(FatalError);
+    }
+}
+
+
+template<class Type>
+Type Foam::thermalDEMCloud::atParticle
+(
+    const GeometricField<Type, fvPatchField, volMesh>& f,
+    std::size_t i
+) const
+{
+    Type v = Zero;
+    for (std::size_t k = map_.offset[i]; k < map_.offset[i + 1]; ++k)
+    {
+        v += map_.weight[k]*f[map_.cell[k]];
+    }
+    return v;
+}
+
+
+void Foam::thermalDEMCloud::exchangeCoefficients(scalar dt)
+{
+    clock_.start(phaseClock::exchange);
+    using namespace thermalDEM::exchange;
+    auto& P = sys_->particles();
+    const std::size_t n = P.nOwned;
+    G_.assign(n, 0);
+    Re_.assign(n, 0);
+    h_.assign(n, 0);
+
+    const scalar Pr = fluid_.kappa > 0 ? fluid_.rho*fluid_.nu*fluid_.Cp/fluid_.kappa : 1;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const double d = 2*P.radius[i];
+        const vector Uf = atParticle(U_, i);
+        const double slip = mag(Uf - toVector(P.v[i]));
+        const DragInput in{d, eps_[i], slip, fluid_.rho, fluid_.nu};
+        P.beta[i] = drag_(in, dragCoeffs_);
+        Re_[i] = particleReynolds(in);
+        P.hS[i] = 0;        // convection is exchanged through qExt, see evolve()
+
+        if (T_)
+        {
+            const double Nu = nusselt_(Re_[i], Pr, eps_[i]);
+            h_[i] = heatTransferCoefficient(Nu, fluid_.kappa, d);
+            const double hS = h_[i]*M_PI*d*d;
+            // exponential-integrator conductance over the CFD step (see the header)
+            const double mc = 1/P.invHeatCapacity[i];
+            const double x = hS*dt/mc;
+            G_[i] = x > 1e-8 ? mc*(-std::expm1(-x))/dt : hS;
+        }
+    }
+    clock_.stop();
+
+    // Cell fields for the fluid equations
+    clock_.start(phaseClock::deposit);
+    const scalarField& V = mesh_.V();
+    Kd_.primitiveFieldRef() = Zero;
+    KT_.primitiveFieldRef() = Zero;
+    KTTp_.primitiveFieldRef() = Zero;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        for (std::size_t k = map_.offset[i]; k < map_.offset[i + 1]; ++k)
+        {
+            const label c = map_.cell[k];
+            const scalar w = map_.weight[k]/V[c];
+            Kd_[c] += w*P.beta[i];
+            KT_[c] += w*G_[i];
+            KTTp_[c] += w*G_[i]*P.T[i];
+        }
+    }
+    // Explicit drag: the impulses of the last DEM sub-steps, with Kd U^n as the counterpart
+    // of the implicit -Kd U the fluid equation carries (their difference vanishes at
+    // steady state). Fd holds -sum w J/(dt V) since depositImpulses().
+    Fd_.primitiveFieldRef() += Kd_.primitiveField()*U_.oldTime().primitiveField();
+    Kd_.correctBoundaryConditions();
+    Fd_.correctBoundaryConditions();
+    KT_.correctBoundaryConditions();
+    KTTp_.correctBoundaryConditions();
+    clock_.stop();
+}
+
+
+void Foam::thermalDEMCloud::prepare(scalar dt)
+{
+    if (!active_) return;
+    // keep the fluid fraction of the last step as the old time of this one (d(alpha)/dt)
+    alpha_.oldTime();
+    locate();
+    voidFraction();
+    exchangeCoefficients(dt);
+}
+
+
+void Foam::thermalDEMCloud::evolve(scalar dt)
+{
+    if (!active_) return;
+
+    const scalar ratio = dt/demDeltaT_;
+    nSubSteps_ = label(std::round(ratio));
+    if (nSubSteps_ < 1 || mag(ratio - nSubSteps_) > 1e-6*ratio)
+    {
+        const_cast<Time&>(mesh_.time()).writeNow();
+        FatalIOErrorInFunction(dict_())
+            << "the CFD deltaT " << dt << " is not a whole multiple of demDeltaT "
+            << demDeltaT_ << " (ratio " << ratio << ")" << nl
+            << "    Set system/controlDict deltaT to n*demDeltaT, with adjustTimeStep no"
+            << nl << exit(FatalIOError);
+    }
+
+    clock_.start(phaseClock::interpolate);
+    auto& P = sys_->particles();
+    const std::size_t n = P.nOwned;
+    const volVectorField gradp(fvc::grad(p_));
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        P.uFluid[i] = toVec3(atParticle(U_, i));
+        // pressure-gradient force with the hydrostatic part: p is kinematic and excludes
+        // the hydrostatic head, so the full gradient is rho (grad p + g) (buoyancy)
+        const vector gradP = fluid_.rho*(atParticle(gradp, i) - g_);
+        const auto F = thermalDEM::exchange::pressureGradientForce
+        (
+            2*P.radius[i], {gradP.x(), gradP.y(), gradP.z()}
+        );
+        P.fExt[i] = {F[0], F[1], F[2]};
+        // heat: what the fluid's implicit sink took, KT T - KTTp, particle by particle
+        P.qExt[i] = T_ ? G_[i]*(atParticle(*T_, i) - P.T[i]) : 0;
+        heatToParticles_ += P.qExt[i]*dt;
+    }
+    clock_.stop();
+
+    clock_.start(phaseClock::DEM);
+    sys_->resetExchange();
+    sys_->run(nSubSteps_);
+    clock_.stop();
+
+    depositImpulses(dt);
+    lastStepDeltaT_ = dt;
+}
+
+
+void Foam::thermalDEMCloud::depositImpulses(scalar dt)
+{
+    clock_.start(phaseClock::deposit);
+    const auto& P = sys_->particles();
+    const scalarField& V = mesh_.V();
+    Fd_.primitiveFieldRef() = Zero;
+    for (std::size_t i = 0; i < P.nOwned; ++i)
+    {
+        const vector J = toVector(P.fluidImpulse[i]);
+        for (std::size_t k = map_.offset[i]; k < map_.offset[i + 1]; ++k)
+        {
+            const label c = map_.cell[k];
+            Fd_[c] -= map_.weight[k]*J/(dt*V[c]);
+        }
+    }
+    clock_.stop();
+}
+
+
+Foam::thermalDEMCloud::bedStatistics Foam::thermalDEMCloud::statistics() const
+{
+    bedStatistics s;
+    if (!active_) return s;
+    const auto& P = sys_->particles();
+    const std::size_t n = P.nOwned;
+    if (n == 0) return s;
+    s.Tmin = GREAT;
+    s.Tmax = -GREAT;
+    s.porosity = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        s.Tmean += P.T[i];
+        s.Tmin = min(s.Tmin, P.T[i]);
+        s.Tmax = max(s.Tmax, P.T[i]);
+        s.porosity += eps_.size() == n ? eps_[i] : 1;
+        s.h += h_.size() == n ? h_[i] : 0;
+        s.Re += Re_.size() == n ? Re_[i] : 0;
+        s.storedHeat += P.T[i]/P.invHeatCapacity[i];
+    }
+    s.Tmean /= n;
+    s.porosity /= n;
+    s.h /= n;
+    s.Re /= n;
+    s.wallHeat = sys_->energy().wallHeat;
+    return s;
+}
+
+
+// * * * * * * * * * * * * * * * * * Output  * * * * * * * * * * * * * * * * //
+
+void Foam::thermalDEMCloud::writeParticles() const
+{
+    // OpenFOAM's own lagrangian format: <time>/lagrangian/<cloudName>/positions (and
+    // coordinates) through a passiveParticleCloud, plus one IOField per property, so that
+    // ParaView's reader, foamToVTK, decomposePar and reconstructPar need nothing extra.
+    if (!active_) return;
+    const auto& P = sys_->particles();
+    const std::size_t n = P.nOwned;
+
+    passiveParticleCloud c(mesh_, cloudName_, IDLList<passiveParticle>());
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        c.addParticle(new passiveParticle(mesh_, toVector(P.x[i]), cell_[i]));
+    }
+    auto io = [&](const word& name)
+    {
+        return IOobject(name, mesh_.time().timeName(), c, IOobject::NO_READ, IOobject::NO_WRITE);
+    };
+    const label np = label(n);
+    vectorIOField U(io("U"), np), omega(io("omega"), np);
+    scalarIOField d(io("d"), np), T(io("T"), np);
+    labelIOField id(io("id"), np);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        U[i] = toVector(P.v[i]);
+        omega[i] = toVector(P.omega[i]);
+        d[i] = 2*P.radius[i];
+        T[i] = P.T[i];
+        id[i] = label(P.gid[i]);
+    }
+    c.write();
+    U.write();
+    omega.write();
+    d.write();
+    T.write();
+    id.write();
+}
+
+
+// ************************************************************************* //

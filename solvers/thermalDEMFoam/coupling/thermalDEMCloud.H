@@ -1,0 +1,181 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::thermalDEMCloud
+
+Description
+    The meeting point of OpenFOAM and libthermalDEM: owns the DEM system, reads
+    constant/thermalDEMProperties, and maps between mesh fields and particles.
+
+    Data flow of one coupling step (see thermalDEMFoam.C):
+
+      prepare():  particles -> cells, at the start of a CFD step
+        locate        particle centres in cells (walk from the last known cell)
+        voidFraction  cell fluid fraction alpha (centre | divided mapping) and
+                      each particle's own void fraction (cell | REV)
+        interpolate   U, T at the particles (cell values weighted by the map)
+        exchange      drag coefficient beta_i and convective conductance hS_i
+        deposit       cell fields for the fluid equations:
+                        Kd   = sum_i w beta_i / V         implicit drag  [kg/m3/s]
+                        Fd   = Kd U^n - sum_i w J_i /(dt V)  explicit    [N/m3]
+                        KT   = sum_i w G_i / V            implicit heat  [W/m3/K]
+                        KTTp = sum_i w G_i T_i / V        explicit heat  [W/m3]
+
+      (the fluid solves U, p, T with these)
+
+      evolve():   cells -> particles, after the fluid solve
+        interpolate   U, grad p, T of the new fluid state at the particles
+        exchange      heat rate q_i = G_i (T_f,i - T_i)   (what the fluid lost)
+        DEM           N = deltaT/demDeltaT sub-steps; drag beta (U_f - v)
+                      integrated exactly by the DEM; impulses J_i accumulated
+
+    Heat is exchanged exactly: G_i = m c (1 - exp(-hS dt/(m c)))/dt is the
+    exponential-integrator conductance over the CFD step, the fluid takes it
+    implicitly and the particle receives the same amount, so the sum of what
+    the particles gain equals what the fluid loses to round-off, at any dt.
+    Momentum: the particles' impulses of one step are deposited explicitly in
+    the next, and Kd (U^n - U) adds implicit stability (zero at steady state).
+
+    Without constant/thermalDEMProperties the cloud is inactive: alpha = 1 and
+    every exchange field is zero, so the solver reduces to pimpleFoam.
+\*---------------------------------------------------------------------------*/
+#ifndef thermalDEMCloud_H
+#define thermalDEMCloud_H
+
+#include "fvCFD.H"
+#include "IOdictionary.H"
+#include "meshSearch.H"
+#include "uniformDimensionedFields.H"
+
+#include "phaseClock.H"
+
+#include "dem/system.hpp"
+#include "exchange/cellVoidFraction.hpp"
+#include "exchange/convection.hpp"
+#include "exchange/drag.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace Foam
+{
+
+class thermalDEMCloud
+{
+public:
+
+    //- Properties of the carrier fluid (SI), from constant/transportProperties
+    struct fluidProperties
+    {
+        scalar rho = 1;      // [kg/m3]
+        scalar nu = 0;       // [m2/s]
+        scalar Cp = 0;       // [J/(kg K)]
+        scalar kappa = 0;    // [W/(m K)]
+    };
+
+private:
+
+    const fvMesh& mesh_;
+    const volVectorField& U_;
+    const volScalarField& p_;
+    const volScalarField* T_;          // null without an energy equation
+    fluidProperties fluid_;
+    vector g_;
+
+    bool active_;
+    autoPtr<IOdictionary> dict_;
+    word cloudName_;
+    scalar demDeltaT_ = 0;
+    label nSubSteps_ = 0;
+    scalar alphaMin_ = 0;
+
+    std::unique_ptr<thermalDEM::System> sys_;
+    autoPtr<meshSearch> search_;
+
+    // Models, selected by name
+    thermalDEM::exchange::DragLaw drag_ = nullptr;
+    thermalDEM::exchange::DragCoeffs dragCoeffs_;
+    thermalDEM::exchange::NusseltLaw nusselt_ = nullptr;
+    thermalDEM::exchange::CellMapping mapping_ = nullptr;
+    bool revVoidFraction_ = false;
+    scalar revRadius_ = 0;
+
+    // Per particle (index of the DEM's particle arrays)
+    std::vector<long> cell_;
+    std::vector<double> eps_, G_, Re_, h_;
+    thermalDEM::exchange::ParticleCellMap map_;
+
+    // Cell fields
+    volScalarField alpha_;
+    volScalarField Kd_;
+    volVectorField Fd_;
+    volScalarField KT_;
+    volScalarField KTTp_;
+
+    // Energy budget [J], cumulative since the run started
+    scalar heatToParticles_ = 0;      // convection, fluid -> particles
+    scalar lastStepDeltaT_ = 0;       // CFD step of the last evolve() [s]
+
+    phaseClock clock_;
+
+    // Set-up
+    void readSettings();
+    void buildSystem();
+    void addWalls();
+    void addParticles();
+    [[noreturn]] void fail(const std::string& msg) const;
+
+    // Steps of a coupling step
+    void locate();
+    void voidFraction();
+    template<class Type>
+    Type atParticle(const GeometricField<Type, fvPatchField, volMesh>& f, std::size_t i) const;
+    void exchangeCoefficients(scalar dt);
+    void depositImpulses(scalar dt);
+
+public:
+
+    thermalDEMCloud
+    (
+        const volVectorField& U,
+        const volScalarField& p,
+        const volScalarField* T,
+        const fluidProperties& fluid,
+        const uniformDimensionedVectorField& g
+    );
+
+    //- Is there a cloud (constant/thermalDEMProperties present)?
+    bool active() const { return active_; }
+
+    //- Particles -> cells, at the start of a CFD step of size dt
+    void prepare(scalar dt);
+
+    //- Cells -> particles and the DEM sub-steps, after the fluid solve
+    void evolve(scalar dt);
+
+    //- Write the particles in OpenFOAM's lagrangian format (at write times)
+    void writeParticles() const;
+
+    // Access
+    const volScalarField& alpha() const { return alpha_; }
+    const volScalarField& Kd() const { return Kd_; }
+    const volVectorField& Fd() const { return Fd_; }
+    const volScalarField& KT() const { return KT_; }
+    const volScalarField& KTTp() const { return KTTp_; }
+    const thermalDEM::System& system() const { return *sys_; }
+    phaseClock& clock() { return clock_; }
+    scalar heatToParticles() const { return heatToParticles_; }
+    label nParticles() const { return active_ ? label(sys_->particles().nOwned) : 0; }
+
+    //- Particle statistics for bed.dat
+    struct bedStatistics
+    {
+        scalar Tmean = 0, Tmin = 0, Tmax = 0, porosity = 1, h = 0, Re = 0;
+        scalar storedHeat = 0;        // sum m c T [J]
+        scalar wallHeat = 0;          // heat from walls by contact conduction, cumulative [J]
+    };
+    bedStatistics statistics() const;
+};
+
+} // namespace Foam
+
+#endif
