@@ -46,6 +46,9 @@ struct KernelOptions
 {
     double dt = 0;          // history increment step (0: do not advance the history)
     bool rolling = false;
+    // Exact tangential budget: count the change of the spring energy 1/2 S_t |xi|^2 (S_t varies
+    // with the overlap, so the spring is not conservative) in the dissipated power. For heating.
+    bool budget = false;
 };
 
 // Combined damping factor 2 sqrt(5/6) |beta| and tangential/normal stiffness ratio sqrt(S_t/S_n),
@@ -87,13 +90,20 @@ hertzMindlin(const ContactGeometry& g, const KernelCoefficients& c, Vec3& shear,
         const double p2 = norm2(xi);
         if (p2 > 0) xi *= std::sqrt(xi2 / p2);
     }
-    xi += o.dt * vt;
     const double St = 8 * c.Gstar * a;
+    double springOld = 0;
+    if (o.budget && o.dt > 0)
+    {
+        const double dOld = g.delta + vn * o.dt;       // overlap a step ago (delta' = -vn)
+        springOld = dOld > 0 ? 4 * c.Gstar * std::sqrt(g.Rstar * dOld) * norm2(xi) : 0;
+    }
+    xi += o.dt * vt;
     const double gt = gn * c.tanRatio;
     Vec3 ft = -St * xi - gt * vt;
     const double ft2 = norm2(ft), fmax = c.mu * fn;
     double slipPower = 0;
-    if (ft2 > fmax * fmax)
+    const bool sliding = ft2 > fmax * fmax;
+    if (sliding)
     {
         ft *= (ft2 > 0 ? fmax / std::sqrt(ft2) : 0.0);
         xi = St > 0 ? (-1.0 / St) * ft : Vec3{};
@@ -102,6 +112,13 @@ hertzMindlin(const ContactGeometry& g, const KernelCoefficients& c, Vec3& shear,
     else
     {
         dampPower += gt * norm2(vt);
+    }
+    if (o.budget && o.dt > 0)
+    {
+        // work done on the tangential motion minus the energy left in the spring
+        const double p = -dot(ft, vt) - (0.5 * St * norm2(xi) - springOld) / o.dt;
+        if (sliding) slipPower = p;
+        else dampPower += p - gt * norm2(vt);
     }
     if (o.dt > 0) shear = xi;
 

@@ -463,7 +463,7 @@ void System::pairForces(double dtHist)
     Vec3 rollDummy;
     const bool conduct = set_.conduction;
     const bool heatImpact = set_.impactHeating, heatFriction = set_.frictionalHeating;
-    const KernelOptions opt{dtHist, anyRolling_};
+    const KernelOptions opt{dtHist, anyRolling_, set_.impactHeating || set_.frictionalHeating};
     double dissipated = 0, impactHeat = 0, frictionHeat = 0;
 
     for (std::size_t i = 0; i < n; ++i)
@@ -554,7 +554,7 @@ void System::planeForces(double dtHist)
 {
     const std::size_t n = planeList_.start.empty() ? 0 : p_.nOwned;
     const int nm = mats_.size();
-    const KernelOptions opt{dtHist, anyRolling_};
+    const KernelOptions opt{dtHist, anyRolling_, set_.impactHeating || set_.frictionalHeating};
     for (std::size_t i = 0; i < n; ++i)
     {
         const double ri = p_.radius[i];
@@ -619,7 +619,7 @@ void System::triangleForces(double dtHist)
     if (triList_.start.empty()) return;
     const std::size_t n = p_.nOwned;
     const int nm = mats_.size();
-    const KernelOptions opt{dtHist, anyRolling_};
+    const KernelOptions opt{dtHist, anyRolling_, set_.impactHeating || set_.frictionalHeating};
     struct Touch { double dist; Vec3 cp; std::uint32_t e; };
     std::vector<Touch> touch;
     std::vector<std::pair<Vec3, Vec3>> accepted;    // (contact point, normal)
