@@ -184,6 +184,8 @@ void Foam::thermalDEMCloud::readSettings()
             << nl << exit(FatalIOError);
     }
     alphaMin_ = d.getOrDefault<scalar>("alphaMin", 0.2);
+    // frozen: particles held where they are (a fixed porous bed); exchange still computed
+    frozen_ = d.subDict("particles").getOrDefault<bool>("frozen", false);
 
     drag_ = selectFrom(d, "dragModel", dragLaws());
     const word dragName = d.get<word>("dragModel");
@@ -287,18 +289,28 @@ void Foam::thermalDEMCloud::addWalls()
 
     for (const polyPatch& pp : mesh_.boundaryMesh())
     {
-        if (!isA<wallPolyPatch>(pp)) continue;
-
-        const dictionary* wd = wallsDict.findDict(pp.name(), keyType::REGEX);
-        if (!wd)
+        // Wall patches are DEM walls, and must have an entry (regular expressions allowed).
+        // Other patches (an inlet that is also the distributor plate) are DEM walls only
+        // when named literally in walls {}.
+        const dictionary* wd = nullptr;
+        if (isA<wallPolyPatch>(pp))
         {
-            FatalIOErrorInFunction(wallsDict)
-                << "wall patch " << pp.name() << " has no entry in walls {}" << nl
-                << "    Give it one: " << pp.name()
-                << " { material <name>; rigid yes; thermal adiabatic; }"
-                << " or thermal fixedTemperature; T <K>;" << nl
-                << "    Wall patches of this mesh need entries (regular expressions allowed)"
-                << nl << exit(FatalIOError);
+            wd = wallsDict.findDict(pp.name(), keyType::REGEX);
+            if (!wd)
+            {
+                FatalIOErrorInFunction(wallsDict)
+                    << "wall patch " << pp.name() << " has no entry in walls {}" << nl
+                    << "    Give it one: " << pp.name()
+                    << " { material <name>; rigid yes; thermal adiabatic; }"
+                    << " or thermal fixedTemperature; T <K>;" << nl
+                    << "    (regular expressions allowed; entries: " << wallsDict.toc() << ")"
+                    << nl << exit(FatalIOError);
+            }
+        }
+        else
+        {
+            wd = wallsDict.findDict(pp.name(), keyType::LITERAL);
+            if (!wd) continue;
         }
 
         thermalDEM::TriangleWall w;
@@ -632,7 +644,7 @@ void Foam::thermalDEMCloud::evolve(scalar dt)
         P.uFluid[i] = toVec3(atParticle(U_, i));
         // pressure-gradient force with the hydrostatic part: p is kinematic and excludes
         // the hydrostatic head, so the full gradient is rho (grad p + g) (buoyancy)
-        const vector gradP = fluid_.rho*(atParticle(gradp, i) - g_);
+        const vector gradP = fluid_.rho*(atParticle(gradp, i) + g_);
         const auto F = thermalDEM::exchange::pressureGradientForce
         (
             2*P.radius[i], {gradP.x(), gradP.y(), gradP.z()}
@@ -646,7 +658,10 @@ void Foam::thermalDEMCloud::evolve(scalar dt)
 
     clock_.start(phaseClock::DEM);
     sys_->resetExchange();
-    sys_->run(nSubSteps_);
+    if (!frozen_)
+    {
+        sys_->run(nSubSteps_);
+    }
     clock_.stop();
 
     depositImpulses(dt);

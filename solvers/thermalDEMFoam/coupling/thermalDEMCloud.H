@@ -87,6 +87,7 @@ private:
     scalar demDeltaT_ = 0;
     label nSubSteps_ = 0;
     scalar alphaMin_ = 0;
+    bool frozen_ = false;
 
     std::unique_ptr<thermalDEM::System> sys_;
     autoPtr<meshSearch> search_;
