@@ -60,9 +60,13 @@ struct KernelCoefficients
 };
 
 // History in three references (flat arrays in the neighbour list, or a ContactState of a wall).
+// Compile-time switches so that the batched pair loop has no dead branches to vectorise:
+// Rolling (EPSD torque), Budget (exact tangential energy budget), Advance (dt > 0: update the
+// history). hertzMindlin() below picks the instance from KernelOptions.
+template<bool Rolling, bool Budget, bool Advance>
 __attribute__((always_inline)) inline ContactResult
-hertzMindlin(const ContactGeometry& g, const KernelCoefficients& c, Vec3& shear, Vec3& roll,
-             double& vn0, const KernelOptions& o)
+hertzMindlinT(const ContactGeometry& g, const KernelCoefficients& c, Vec3& shear, Vec3& roll,
+              double& vn0, double dt)
 {
     ContactResult r;
     const Vec3& n = g.n;
@@ -78,7 +82,7 @@ hertzMindlin(const ContactGeometry& g, const KernelCoefficients& c, Vec3& shear,
         fn = 0;
         dampPower = fel * vn;       // all of the elastic force is cancelled
     }
-    if (vn0 == 0) vn0 = vn < 0 ? -vn : 1e-300;         // first touch: approach speed
+    if (Advance && vn0 == 0) vn0 = vn < 0 ? -vn : 1e-300;         // first touch: approach speed
 
     // Tangential spring, rotated into the current tangent plane.
     const Vec3 vt = g.vc - vn * n;
@@ -92,12 +96,12 @@ hertzMindlin(const ContactGeometry& g, const KernelCoefficients& c, Vec3& shear,
     }
     const double St = 8 * c.Gstar * a;
     double springOld = 0;
-    if (o.budget && o.dt > 0)
+    if (Budget && Advance)
     {
-        const double dOld = g.delta + vn * o.dt;       // overlap a step ago (delta' = -vn)
+        const double dOld = g.delta + vn * dt;       // overlap a step ago (delta' = -vn)
         springOld = dOld > 0 ? 4 * c.Gstar * std::sqrt(g.Rstar * dOld) * norm2(xi) : 0;
     }
-    xi += o.dt * vt;
+    xi += dt * vt;
     const double gt = gn * c.tanRatio;
     Vec3 ft = -St * xi - gt * vt;
     const double ft2 = norm2(ft), fmax = c.mu * fn;
@@ -113,21 +117,21 @@ hertzMindlin(const ContactGeometry& g, const KernelCoefficients& c, Vec3& shear,
     {
         dampPower += gt * norm2(vt);
     }
-    if (o.budget && o.dt > 0)
+    if (Budget && Advance)
     {
         // work done on the tangential motion minus the energy left in the spring
-        const double p = -dot(ft, vt) - (0.5 * St * norm2(xi) - springOld) / o.dt;
+        const double p = -dot(ft, vt) - (0.5 * St * norm2(xi) - springOld) / dt;
         if (sliding) slipPower = p;
         else dampPower += p - gt * norm2(vt);
     }
-    if (o.dt > 0) shear = xi;
+    if (Advance) shear = xi;
 
-    if (o.rolling && c.muRoll > 0)
+    if (Rolling && c.muRoll > 0)
     {
         Vec3 wr = g.omegaRel - dot(g.omegaRel, n) * n;
         const double kr = 2.25 * Sn * c.muRoll * c.muRoll * g.Rstar * g.Rstar;
         Vec3 mk = roll - dot(roll, n) * n;
-        mk -= (kr * o.dt) * wr;
+        mk -= (kr * dt) * wr;
         const double mmax = c.muRoll * g.Rstar * fn, mk2 = norm2(mk);
         Vec3 md;
         if (mk2 > mmax * mmax)
@@ -141,7 +145,7 @@ hertzMindlin(const ContactGeometry& g, const KernelCoefficients& c, Vec3& shear,
             md = -cr * wr;
             dampPower += cr * norm2(wr);
         }
-        if (o.dt > 0) roll = mk;
+        if (Advance) roll = mk;
         r.mroll = mk + md;
     }
 
@@ -152,6 +156,23 @@ hertzMindlin(const ContactGeometry& g, const KernelCoefficients& c, Vec3& shear,
     r.dampPower = dampPower;
     r.slipPower = slipPower;
     return r;
+}
+
+inline ContactResult hertzMindlin(const ContactGeometry& g, const KernelCoefficients& c,
+                                  Vec3& shear, Vec3& roll, double& vn0, const KernelOptions& o)
+{
+    const bool adv = o.dt > 0;
+    if (o.rolling)
+    {
+        if (o.budget) return adv ? hertzMindlinT<true, true, true>(g, c, shear, roll, vn0, o.dt)
+                                 : hertzMindlinT<true, true, false>(g, c, shear, roll, vn0, o.dt);
+        return adv ? hertzMindlinT<true, false, true>(g, c, shear, roll, vn0, o.dt)
+                   : hertzMindlinT<true, false, false>(g, c, shear, roll, vn0, o.dt);
+    }
+    if (o.budget) return adv ? hertzMindlinT<false, true, true>(g, c, shear, roll, vn0, o.dt)
+                             : hertzMindlinT<false, true, false>(g, c, shear, roll, vn0, o.dt);
+    return adv ? hertzMindlinT<false, false, true>(g, c, shear, roll, vn0, o.dt)
+               : hertzMindlinT<false, false, false>(g, c, shear, roll, vn0, o.dt);
 }
 
 // Elastic energy stored in a contact: 8/15 E* sqrt(R*) delta^2.5 + 1/2 S_t |xi|^2  [J].

@@ -11,4 +11,6 @@ list(APPEND THERMALDEM_SOURCES
 )
 # The contact loops call sqrt on values that are never negative; without errno handling the
 # compiler emits a bare sqrt instruction instead of a checked libm call.
-set_source_files_properties(dem/system.cpp dem/neighbour.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+# -fopenmp-simd: honour "#pragma omp simd" on the batched contact loop (no OpenMP runtime).
+set_source_files_properties(dem/system.cpp dem/neighbour.cpp PROPERTIES
+    COMPILE_OPTIONS "-fno-math-errno;-fopenmp-simd")

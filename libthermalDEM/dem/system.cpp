@@ -9,6 +9,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <type_traits>
 #include <unordered_map>
 
 namespace thermalDEM {
@@ -442,7 +443,73 @@ void System::checkRelease(double& vn0, double vn, double e, const char* kind, st
 
 void System::pairForces(double dtHist)
 {
-    const std::size_t n = p_.size();
+    collectContacts();
+    const bool uniform = mats_.size() == 1;
+    const bool budget = set_.impactHeating || set_.frictionalHeating;
+    // One instance per switch combination: the batched loop has no dead branches.
+    auto run = [&](auto U, auto Ro)
+    {
+        constexpr bool u = decltype(U)::value, r = decltype(Ro)::value;
+        if (dtHist == 0) pairBatch<u, r, false, false>(dtHist);
+        else if (budget) pairBatch<u, r, true, true>(dtHist);
+        else pairBatch<u, r, false, true>(dtHist);
+    };
+    using T = std::true_type;
+    using F = std::false_type;
+    if (uniform) { if (anyRolling_) run(T(), T()); else run(T(), F()); }
+    else { if (anyRolling_) run(F(), T()); else run(F(), F()); }
+    scatterContacts(dtHist);
+}
+
+// Phase 1: touching pairs of the Verlet list into a compact batch; pairs that stopped touching
+// are checked for energy gain and their history reset.
+void System::collectContacts()
+{
+    const std::size_t n = p_.size(), m = nl_.j.size();
+    if (batch_.e.size() < m) batch_.resize(m);
+    const Vec3* x = p_.x.data();
+    const double* rad = p_.radius.data();
+    const std::uint32_t* start = nl_.start.data();
+    const std::uint32_t* jl = nl_.j.data();
+    double* vn0 = nl_.vn0.data();
+    std::uint32_t* bi = batch_.i.data();
+    std::uint32_t* be = batch_.e.data();
+    std::size_t nc = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Vec3 xi = x[i];
+        const double ri = rad[i];
+        for (std::uint32_t e = start[i]; e < start[i + 1]; ++e)
+        {
+            const std::uint32_t k = jl[e];
+            const Vec3 d = xi - x[k];
+            const double R = ri + rad[k];
+            const double r2 = norm2(d);
+            const bool touch = r2 < R * R;
+            bi[nc] = std::uint32_t(i);      // branch-free append
+            be[nc] = e;
+            nc += touch;
+            if (!touch && vn0[e] != 0)
+            {
+                const Vec3 nn = (1 / std::sqrt(r2)) * d;
+                const int nm = mats_.size();
+                checkRelease(vn0[e], dot(p_.v[i] - p_.v[k], nn),
+                             pairKernel_[p_.material[i] * nm + p_.material[k]].e, "particle", i,
+                             long(k));
+                nl_.shear[e] = Vec3{};
+                if (!nl_.roll.empty()) nl_.roll[e] = Vec3{};
+            }
+        }
+    }
+    batch_.n = nc;
+}
+
+// Phase 2: the contact law on the batch, written so the compiler can vectorise it (SIMD over
+// contacts); results go to per-contact arrays, the history is updated in place.
+template<bool Uniform, bool Rolling, bool Budget, bool Advance>
+void System::pairBatch(double dt)
+{
+    const std::size_t nc = batch_.n;
     const int nm = mats_.size();
     const Vec3* x = p_.x.data();
     const Vec3* v = p_.v.data();
@@ -451,103 +518,118 @@ void System::pairForces(double dtHist)
     const double* mass = p_.mass.data();
     const int* mat = p_.material.data();
     const double* T = p_.T.data();
+    const std::uint32_t* jl = nl_.j.data();
+    Vec3* shear = nl_.shear.data();
+    double* vn0 = nl_.vn0.data();
+    Vec3* roll = Rolling ? nl_.roll.data() : nullptr;
+    const std::uint32_t* bi = batch_.i.data();
+    const std::uint32_t* be = batch_.e.data();
+    double* fx = batch_.fx.data(); double* fy = batch_.fy.data(); double* fz = batch_.fz.data();
+    double* tx = batch_.tx.data(); double* ty = batch_.ty.data(); double* tz = batch_.tz.data();
+    double* mx = batch_.mx.data(); double* my = batch_.my.data(); double* mz = batch_.mz.data();
+    double* qc = batch_.q.data();
+    double* hc = batch_.h.data();
+    double* pd = batch_.damp.data();
+    double* ps = batch_.slip.data();
+    const PairKernel* table = pairKernel_.data();
+    const PairKernel K0 = pairKernel_[0];
+    const bool conduct = set_.conduction;
+
+#pragma omp simd
+    for (std::size_t c = 0; c < nc; ++c)
+    {
+        // component-wise loads and stores: aggregate copies would stop the vectoriser
+        const std::uint32_t i = bi[c], e = be[c], k = jl[e];
+        const PairKernel& K = Uniform ? K0 : table[mat[i] * nm + mat[k]];
+        const Vec3 d{x[i].x - x[k].x, x[i].y - x[k].y, x[i].z - x[k].z};
+        const double ri = rad[i], rk = rad[k], R = ri + rk;
+        const double dist = std::sqrt(norm2(d));
+        ContactGeometry g;
+        g.n = (1 / dist) * d;
+        g.delta = R - dist;
+        g.Rstar = ri * rk / R;
+        const double mi = mass[i], mk = mass[k];
+        g.mstar = mi * mk / (mi + mk);
+        const Vec3 wi{w[i].x, w[i].y, w[i].z}, wk{w[k].x, w[k].y, w[k].z};
+        const Vec3 vr{v[i].x - v[k].x, v[i].y - v[k].y, v[i].z - v[k].z};
+        g.vc = vr - cross(ri * wi + rk * wk, g.n);
+        Vec3 rl;
+        if (Rolling)
+        {
+            g.omegaRel = wi - wk;
+            const double Ii = 1.4 * mi * ri * ri, Ik = 1.4 * mk * rk * rk;
+            g.Iroll = Ii * Ik / (Ii + Ik);
+            rl = Vec3{roll[e].x, roll[e].y, roll[e].z};
+        }
+        Vec3 sh{shear[e].x, shear[e].y, shear[e].z};
+        double v0 = vn0[e];
+        const ContactResult r = hertzMindlinT<Rolling, Budget, Advance>(g, K.k, sh, rl, v0, dt);
+        shear[e].x = sh.x; shear[e].y = sh.y; shear[e].z = sh.z;
+        vn0[e] = v0;
+        if (Rolling)
+        {
+            roll[e].x = rl.x; roll[e].y = rl.y; roll[e].z = rl.z;
+            mx[c] = r.mroll.x; my[c] = r.mroll.y; mz[c] = r.mroll.z;
+        }
+        fx[c] = r.force.x; fy[c] = r.force.y; fz[c] = r.force.z;
+        const Vec3 tt = cross(g.n, r.ft);
+        tx[c] = tt.x; ty[c] = tt.y; tz[c] = tt.z;
+        const double H = conduct ? K.cond * r.a : 0.0;
+        hc[c] = H;
+        qc[c] = H * (T[k] - T[i]);
+        pd[c] = r.dampPower;
+        ps[c] = r.slipPower;
+    }
+}
+
+// Phase 3: add the batch results to both particles of each contact.
+void System::scatterContacts(double dtHist)
+{
+    const std::size_t nc = batch_.n;
+    const std::uint32_t* jl = nl_.j.data();
+    const double* rad = p_.radius.data();
     Vec3* f = p_.f.data();
     Vec3* tq = p_.torque.data();
     double* Q = p_.Q.data();
     double* sumH = sumH_.data();
-    const std::uint32_t* start = nl_.start.data();
-    const std::uint32_t* jl = nl_.j.data();
-    Vec3* shear = nl_.shear.data();
-    double* vn0 = nl_.vn0.data();
-    Vec3* roll = anyRolling_ ? nl_.roll.data() : nullptr;
-    Vec3 rollDummy;
-    const bool conduct = set_.conduction;
+    const bool rolling = anyRolling_;
     const bool heatImpact = set_.impactHeating, heatFriction = set_.frictionalHeating;
-    const KernelOptions opt{dtHist, anyRolling_, set_.impactHeating || set_.frictionalHeating};
-    double dissipated = 0, impactHeat = 0, frictionHeat = 0;
-
-    for (std::size_t i = 0; i < n; ++i)
+    double damp = 0, slip = 0;
+    for (std::size_t c = 0; c < nc; ++c)
     {
-        const Vec3 xi = x[i], vi = v[i], wi = w[i];
-        const double ri = rad[i], mi = mass[i], Ti = T[i];
-        const PairKernel* rowK = &pairKernel_[mat[i] * nm];
-        Vec3 fi{}, ti{};
-        double qi = 0, hi = 0;
-        for (std::uint32_t e = start[i]; e < start[i + 1]; ++e)
+        const std::uint32_t i = batch_.i[c], k = jl[batch_.e[c]];
+        const Vec3 F{batch_.fx[c], batch_.fy[c], batch_.fz[c]};
+        const Vec3 tt{batch_.tx[c], batch_.ty[c], batch_.tz[c]};
+        f[i] += F;
+        f[k] -= F;
+        tq[i] -= rad[i] * tt;
+        tq[k] -= rad[k] * tt;
+        if (rolling)
         {
-            const std::uint32_t k = jl[e];
-            const Vec3 d = xi - x[k];
-            const double r2 = norm2(d);
-            const double rk = rad[k];
-            const double R = ri + rk;
-            if (r2 >= R * R)
-            {
-                if (vn0[e] != 0)
-                {
-                    const Vec3 nn = (1 / std::sqrt(r2)) * d;
-                    checkRelease(vn0[e], dot(vi - v[k], nn), rowK[mat[k]].e, "particle", i, long(k));
-                    shear[e] = Vec3{};
-                    if (roll) roll[e] = Vec3{};
-                }
-                continue;
-            }
-            const double dist = std::sqrt(r2);
-            const PairKernel& K = rowK[mat[k]];
-            ContactGeometry g;
-            g.n = (1 / dist) * d;
-            g.delta = R - dist;
-            g.Rstar = ri * rk / R;
-            const double mk = mass[k];
-            g.mstar = mi * mk / (mi + mk);
-            g.vc = vi - v[k] - cross(ri * wi + rk * w[k], g.n);
-            if (opt.rolling)
-            {
-                g.omegaRel = wi - w[k];
-                const double Ii = 1.4 * mi * ri * ri, Ik = 1.4 * mk * rk * rk;
-                g.Iroll = Ii * Ik / (Ii + Ik);
-            }
-            const ContactResult c = hertzMindlin(g, K.k, shear[e], roll ? roll[e] : rollDummy,
-                                                 vn0[e], opt);
-            fi += c.force;
-            f[k] -= c.force;
-            const Vec3 tt = cross(g.n, c.ft);
-            ti -= ri * tt;
-            tq[k] -= rk * tt;
-            if (opt.rolling)
-            {
-                ti += c.mroll;
-                tq[k] -= c.mroll;
-            }
-            if (conduct)
-            {
-                const double H = K.cond * c.a;
-                const double q = H * (T[k] - Ti);
-                qi += q;
-                Q[k] -= q;
-                hi += H;
-                sumH[k] += H;
-            }
-            if (dtHist > 0)
-            {
-                dissipated += (c.dampPower + c.slipPower) * dtHist;
-                if (heatImpact || heatFriction)
-                {
-                    double heat = 0;
-                    if (heatImpact) { heat += c.dampPower; impactHeat += c.dampPower * dtHist; }
-                    if (heatFriction) { heat += c.slipPower; frictionHeat += c.slipPower * dtHist; }
-                    qi += 0.5 * heat;       // shared equally by the two bodies
-                    Q[k] += 0.5 * heat;
-                }
-            }
+            const Vec3 M{batch_.mx[c], batch_.my[c], batch_.mz[c]};
+            tq[i] += M;
+            tq[k] -= M;
         }
-        f[i] += fi;
-        tq[i] += ti;
-        Q[i] += qi;
-        sumH[i] += hi;
+        const double q = batch_.q[c], H = batch_.h[c];
+        Q[i] += q;
+        Q[k] -= q;
+        sumH[i] += H;
+        sumH[k] += H;
+        damp += batch_.damp[c];
+        slip += batch_.slip[c];
+        if (heatImpact || heatFriction)
+        {
+            const double heat = (heatImpact ? batch_.damp[c] : 0.0) + (heatFriction ? batch_.slip[c] : 0.0);
+            Q[i] += 0.5 * heat;        // shared equally by the two bodies
+            Q[k] += 0.5 * heat;
+        }
     }
-    dissipated_ += dissipated;
-    impactHeat_ += impactHeat;
-    frictionHeat_ += frictionHeat;
+    if (dtHist > 0)
+    {
+        dissipated_ += (damp + slip) * dtHist;
+        if (heatImpact) impactHeat_ += damp * dtHist;
+        if (heatFriction) frictionHeat_ += slip * dtHist;
+    }
 }
 
 void System::planeForces(double dtHist)

@@ -150,6 +150,20 @@ private:
         std::vector<std::int64_t> ownerGid;     // gid of each owner index at the build
     };
     WallList planeList_, triList_;
+    // Touching pairs of this step and the contact law's results for them (SoA, reused).
+    struct ContactBatch
+    {
+        std::size_t n = 0;
+        std::vector<std::uint32_t> i, e;
+        std::vector<double> fx, fy, fz, tx, ty, tz, mx, my, mz, q, h, damp, slip;
+        void resize(std::size_t m)
+        {
+            for (auto* a : {&i, &e}) a->resize(m);
+            for (auto* a : {&fx, &fy, &fz, &tx, &ty, &tz, &mx, &my, &mz, &q, &h, &damp, &slip})
+                a->resize(m);
+        }
+    };
+    ContactBatch batch_;
     std::vector<double> sumH_;                  // per particle, last step [W/K]
     double time_ = 0;
     long steps_ = 0;
@@ -169,6 +183,9 @@ private:
     void rebuildWallLists();
     void computeForces(double dtHistory);
     void pairForces(double dtHistory);
+    void collectContacts();
+    template<bool Uniform, bool Rolling, bool Budget, bool Advance> void pairBatch(double dt);
+    void scatterContacts(double dtHist);
     void planeForces(double dtHistory);
     void triangleForces(double dtHistory);
     void kick(double h);

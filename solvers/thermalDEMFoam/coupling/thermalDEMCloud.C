@@ -662,6 +662,15 @@ void Foam::thermalDEMCloud::evolve(scalar dt)
     {
         sys_->run(nSubSteps_);
     }
+    else
+    {
+        // held particles: the drag they resist with over the step; convective heat only
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            P.fluidImpulse[i] = (P.beta[i]*dt)*(P.uFluid[i] - P.v[i]);
+            P.T[i] += P.qExt[i]*dt*P.invHeatCapacity[i];
+        }
+    }
     clock_.stop();
 
     depositImpulses(dt);
