@@ -166,6 +166,9 @@ void NeighbourList::rebuild(const Particles& p, double skinIn, bool withRolling)
         }
         start[i + 1] = std::uint32_t(j.size());
     }
+    owner.resize(j.size());
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) owner[e] = std::uint32_t(i);
     xBuild_.assign(p.x.begin(), p.x.end());
     gidBuild_.assign(p.gid.begin(), p.gid.end());
 }

@@ -39,6 +39,7 @@ public:
     // CSR: partners of particle i are j[start[i] .. start[i+1]); history beside each entry.
     std::vector<std::uint32_t> start;
     std::vector<std::uint32_t> j;
+    std::vector<std::uint32_t> owner;   // owner[e] = i for e in [start[i], start[i+1])
     std::vector<Vec3> shear;
     std::vector<double> vn0;
     std::vector<Vec3> roll;         // empty unless built withRolling

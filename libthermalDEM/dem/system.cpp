@@ -443,7 +443,6 @@ void System::checkRelease(double& vn0, double vn, double e, const char* kind, st
 
 void System::pairForces(double dtHist)
 {
-    collectContacts();
     const bool uniform = mats_.size() == 1;
     const bool budget = set_.impactHeating || set_.frictionalHeating;
     // One instance per switch combination: the batched loop has no dead branches.
@@ -456,52 +455,66 @@ void System::pairForces(double dtHist)
     };
     using T = std::true_type;
     using F = std::false_type;
-    if (uniform) { if (anyRolling_) run(T(), T()); else run(T(), F()); }
-    else { if (anyRolling_) run(F(), T()); else run(F(), F()); }
-    scatterContacts(dtHist);
+    // The list is processed in chunks small enough for the batch to stay in the L1/L2 cache.
+    const std::size_t m = nl_.j.size();
+    for (std::size_t e0 = 0; e0 < m; e0 += ContactBatch::chunk)
+    {
+        collectContacts(e0, std::min(m, e0 + ContactBatch::chunk));
+        if (uniform) { if (anyRolling_) run(T(), T()); else run(T(), F()); }
+        else { if (anyRolling_) run(F(), T()); else run(F(), F()); }
+        scatterContacts(dtHist);
+    }
 }
 
-// Phase 1: touching pairs of the Verlet list into a compact batch; pairs that stopped touching
-// are checked for energy gain and their history reset.
-void System::collectContacts()
+// Phase 1: the touching pairs among list entries [e0, e1) into a compact batch; pairs that
+// stopped touching are checked for energy gain and their history reset.
+void System::collectContacts(std::size_t e0, std::size_t e1)
 {
-    const std::size_t n = p_.size(), m = nl_.j.size();
-    if (batch_.e.size() < m) batch_.resize(m);
-    const Vec3* x = p_.x.data();
+    if (batch_.e.empty()) batch_.resize(ContactBatch::chunk);
+    const double* x = &p_.x.data()->x;
     const double* rad = p_.radius.data();
-    const std::uint32_t* start = nl_.start.data();
-    const std::uint32_t* jl = nl_.j.data();
-    double* vn0 = nl_.vn0.data();
-    std::uint32_t* bi = batch_.i.data();
-    std::uint32_t* be = batch_.e.data();
-    std::size_t nc = 0;
-    for (std::size_t i = 0; i < n; ++i)
+    const std::uint32_t* __restrict own = nl_.owner.data();
+    const std::uint32_t* __restrict jl = nl_.j.data();
+    const double* vn0 = nl_.vn0.data();
+    std::uint8_t* __restrict touch = batch_.touch.data();
+    // (a) touching flags, vectorised over entries
+#pragma omp simd
+    for (std::size_t e = e0; e < e1; ++e)
     {
-        const Vec3 xi = x[i];
-        const double ri = rad[i];
-        for (std::uint32_t e = start[i]; e < start[i + 1]; ++e)
-        {
-            const std::uint32_t k = jl[e];
-            const Vec3 d = xi - x[k];
-            const double R = ri + rad[k];
-            const double r2 = norm2(d);
-            const bool touch = r2 < R * R;
-            bi[nc] = std::uint32_t(i);      // branch-free append
-            be[nc] = e;
-            nc += touch;
-            if (!touch && vn0[e] != 0)
-            {
-                const Vec3 nn = (1 / std::sqrt(r2)) * d;
-                const int nm = mats_.size();
-                checkRelease(vn0[e], dot(p_.v[i] - p_.v[k], nn),
-                             pairKernel_[p_.material[i] * nm + p_.material[k]].e, "particle", i,
-                             long(k));
-                nl_.shear[e] = Vec3{};
-                if (!nl_.roll.empty()) nl_.roll[e] = Vec3{};
-            }
-        }
+        const std::size_t i = own[e], k = jl[e];
+        const double dx = x[3 * i] - x[3 * k], dy = x[3 * i + 1] - x[3 * k + 1];
+        const double dz = x[3 * i + 2] - x[3 * k + 2], R = rad[i] + rad[k];
+        touch[e - e0] = dx * dx + dy * dy + dz * dz < R * R;
+    }
+    // (b) branch-free compaction (touching is a coin toss in a dense bed)
+    std::uint32_t* __restrict bi = batch_.i.data();
+    std::uint32_t* __restrict be = batch_.e.data();
+    std::uint32_t* __restrict bk = batch_.k.data();
+    std::uint32_t* __restrict rel = batch_.released.data();
+    std::size_t nc = 0, nr = 0;
+    for (std::size_t e = e0; e < e1; ++e)
+    {
+        const bool t = touch[e - e0];
+        bi[nc] = own[e];
+        be[nc] = std::uint32_t(e);
+        bk[nc] = jl[e];
+        nc += std::size_t(t);
+        rel[nr] = std::uint32_t(e);
+        nr += std::size_t((!t) & (vn0[e] != 0));
     }
     batch_.n = nc;
+    // (c) contacts that ended this step (rare)
+    const int nm = mats_.size();
+    for (std::size_t r = 0; r < nr; ++r)
+    {
+        const std::uint32_t e = rel[r], i = own[e], k = jl[e];
+        const Vec3 d = p_.x[i] - p_.x[k];
+        const Vec3 nn = (1 / norm(d)) * d;
+        checkRelease(nl_.vn0[e], dot(p_.v[i] - p_.v[k], nn),
+                     pairKernel_[p_.material[i] * nm + p_.material[k]].e, "particle", i, long(k));
+        nl_.shear[e] = Vec3{};
+        if (!nl_.roll.empty()) nl_.roll[e] = Vec3{};
+    }
 }
 
 // Phase 2: the contact law on the batch, written so the compiler can vectorise it (SIMD over
@@ -511,19 +524,20 @@ void System::pairBatch(double dt)
 {
     const std::size_t nc = batch_.n;
     const int nm = mats_.size();
-    const Vec3* x = p_.x.data();
-    const Vec3* v = p_.v.data();
-    const Vec3* w = p_.omega.data();
+    // Vec3 arrays seen as flat doubles (3 per particle): gathers the vectoriser understands
+    const double* x = &p_.x.data()->x;
+    const double* v = &p_.v.data()->x;
+    const double* w = &p_.omega.data()->x;
     const double* rad = p_.radius.data();
     const double* mass = p_.mass.data();
     const int* mat = p_.material.data();
     const double* T = p_.T.data();
-    const std::uint32_t* jl = nl_.j.data();
-    Vec3* shear = nl_.shear.data();
+    double* shear = &nl_.shear.data()->x;
     double* vn0 = nl_.vn0.data();
-    Vec3* roll = Rolling ? nl_.roll.data() : nullptr;
+    double* roll = Rolling ? &nl_.roll.data()->x : nullptr;
     const std::uint32_t* bi = batch_.i.data();
     const std::uint32_t* be = batch_.e.data();
+    const std::uint32_t* bk = batch_.k.data();
     double* fx = batch_.fx.data(); double* fy = batch_.fy.data(); double* fz = batch_.fz.data();
     double* tx = batch_.tx.data(); double* ty = batch_.ty.data(); double* tz = batch_.tz.data();
     double* mx = batch_.mx.data(); double* my = batch_.my.data(); double* mz = batch_.mz.data();
@@ -539,9 +553,9 @@ void System::pairBatch(double dt)
     for (std::size_t c = 0; c < nc; ++c)
     {
         // component-wise loads and stores: aggregate copies would stop the vectoriser
-        const std::uint32_t i = bi[c], e = be[c], k = jl[e];
+        const std::uint32_t i = bi[c], e = be[c], k = bk[c];   // no gather of gathered indices
         const PairKernel& K = Uniform ? K0 : table[mat[i] * nm + mat[k]];
-        const Vec3 d{x[i].x - x[k].x, x[i].y - x[k].y, x[i].z - x[k].z};
+        const Vec3 d{x[3 * i + 0] - x[3 * k + 0], x[3 * i + 1] - x[3 * k + 1], x[3 * i + 2] - x[3 * k + 2]};
         const double ri = rad[i], rk = rad[k], R = ri + rk;
         const double dist = std::sqrt(norm2(d));
         ContactGeometry g;
@@ -550,8 +564,8 @@ void System::pairBatch(double dt)
         g.Rstar = ri * rk / R;
         const double mi = mass[i], mk = mass[k];
         g.mstar = mi * mk / (mi + mk);
-        const Vec3 wi{w[i].x, w[i].y, w[i].z}, wk{w[k].x, w[k].y, w[k].z};
-        const Vec3 vr{v[i].x - v[k].x, v[i].y - v[k].y, v[i].z - v[k].z};
+        const Vec3 wi{w[3 * i + 0], w[3 * i + 1], w[3 * i + 2]}, wk{w[3 * k + 0], w[3 * k + 1], w[3 * k + 2]};
+        const Vec3 vr{v[3 * i + 0] - v[3 * k + 0], v[3 * i + 1] - v[3 * k + 1], v[3 * i + 2] - v[3 * k + 2]};
         g.vc = vr - cross(ri * wi + rk * wk, g.n);
         Vec3 rl;
         if (Rolling)
@@ -559,16 +573,16 @@ void System::pairBatch(double dt)
             g.omegaRel = wi - wk;
             const double Ii = 1.4 * mi * ri * ri, Ik = 1.4 * mk * rk * rk;
             g.Iroll = Ii * Ik / (Ii + Ik);
-            rl = Vec3{roll[e].x, roll[e].y, roll[e].z};
+            rl = Vec3{roll[3 * e + 0], roll[3 * e + 1], roll[3 * e + 2]};
         }
-        Vec3 sh{shear[e].x, shear[e].y, shear[e].z};
+        Vec3 sh{shear[3 * e + 0], shear[3 * e + 1], shear[3 * e + 2]};
         double v0 = vn0[e];
         const ContactResult r = hertzMindlinT<Rolling, Budget, Advance>(g, K.k, sh, rl, v0, dt);
-        shear[e].x = sh.x; shear[e].y = sh.y; shear[e].z = sh.z;
+        shear[3 * e + 0] = sh.x; shear[3 * e + 1] = sh.y; shear[3 * e + 2] = sh.z;
         vn0[e] = v0;
         if (Rolling)
         {
-            roll[e].x = rl.x; roll[e].y = rl.y; roll[e].z = rl.z;
+            roll[3 * e + 0] = rl.x; roll[3 * e + 1] = rl.y; roll[3 * e + 2] = rl.z;
             mx[c] = r.mroll.x; my[c] = r.mroll.y; mz[c] = r.mroll.z;
         }
         fx[c] = r.force.x; fy[c] = r.force.y; fz[c] = r.force.z;
@@ -586,7 +600,6 @@ void System::pairBatch(double dt)
 void System::scatterContacts(double dtHist)
 {
     const std::size_t nc = batch_.n;
-    const std::uint32_t* jl = nl_.j.data();
     const double* rad = p_.radius.data();
     Vec3* f = p_.f.data();
     Vec3* tq = p_.torque.data();
@@ -597,7 +610,7 @@ void System::scatterContacts(double dtHist)
     double damp = 0, slip = 0;
     for (std::size_t c = 0; c < nc; ++c)
     {
-        const std::uint32_t i = batch_.i[c], k = jl[batch_.e[c]];
+        const std::uint32_t i = batch_.i[c], k = batch_.k[c];
         const Vec3 F{batch_.fx[c], batch_.fy[c], batch_.fz[c]};
         const Vec3 tt{batch_.tx[c], batch_.ty[c], batch_.tz[c]};
         f[i] += F;

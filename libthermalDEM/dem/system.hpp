@@ -153,12 +153,16 @@ private:
     // Touching pairs of this step and the contact law's results for them (SoA, reused).
     struct ContactBatch
     {
+        static constexpr std::size_t chunk = 2048;     // list entries per batch
         std::size_t n = 0;
-        std::vector<std::uint32_t> i, e;
+        std::vector<std::uint32_t> i, e, k;        // owner, list entry, partner
+        std::vector<std::uint32_t> released;
+        std::vector<std::uint8_t> touch;
         std::vector<double> fx, fy, fz, tx, ty, tz, mx, my, mz, q, h, damp, slip;
         void resize(std::size_t m)
         {
-            for (auto* a : {&i, &e}) a->resize(m);
+            for (auto* a : {&i, &e, &k, &released}) a->resize(m);
+            touch.resize(m);
             for (auto* a : {&fx, &fy, &fz, &tx, &ty, &tz, &mx, &my, &mz, &q, &h, &damp, &slip})
                 a->resize(m);
         }
@@ -183,7 +187,7 @@ private:
     void rebuildWallLists();
     void computeForces(double dtHistory);
     void pairForces(double dtHistory);
-    void collectContacts();
+    void collectContacts(std::size_t e0, std::size_t e1);
     template<bool Uniform, bool Rolling, bool Budget, bool Advance> void pairBatch(double dt);
     void scatterContacts(double dtHist);
     void planeForces(double dtHistory);
