@@ -88,10 +88,25 @@ double WenYu(const DragInput& in, const DragCoeffs&)
     return pi / 8.0 * in.rhoF * in.d * in.nuF * std::pow(in.eps, 1.0 - 3.65) * CDRe;
 }
 
+double Gidaspow(const DragInput& in, const DragCoeffs& c)
+{
+    check("Gidaspow", in);
+    if (in.eps >= 0.8)
+    {
+        return WenYu(in, c);
+    }
+    const double muF = in.rhoF * in.nuF;
+    const double solid = 1.0 - in.eps;
+    const double betaVolume = 150.0 * solid * solid * muF / (in.eps * in.d * in.d)
+                            + 1.75 * solid * in.rhoF * in.slip / in.d;
+    return betaVolume * (pi / 6.0 * in.d * in.d * in.d) / solid;
+}
+
 const Selector<DragLaw>& dragLaws()
 {
     static const Selector<DragLaw> laws(
-        "dragModel", {{"BrownLawler", &BrownLawler}, {"DiFelice", &DiFelice}, {"WenYu", &WenYu}});
+        "dragModel", {{"BrownLawler", &BrownLawler}, {"DiFelice", &DiFelice}, {"WenYu", &WenYu},
+                      {"Gidaspow", &Gidaspow}});
     return laws;
 }
 

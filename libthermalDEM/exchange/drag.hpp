@@ -90,10 +90,21 @@ double WenYu(const DragInput& in, const DragCoeffs& c = DragCoeffs());
 // The seed's law, the default of the "dragModel" keyword.
 constexpr const char* defaultDragModel = "BrownLawler";
 
+// Gidaspow (1994), Multiphase Flow and Fluidization, Academic Press, eqs. 5.46-5.48: Ergun's
+// equation below eps = 0.8, WenYu above. The Ergun branch per particle (volume coefficient
+// times V_p/(1 - eps)):
+//     beta_V = 150 (1 - eps)^2 mu_f / (eps d^2) + 1.75 (1 - eps) rho_f |u_f - u_p| / d   [kg/(m3 s)]
+//     beta   = beta_V V_p / (1 - eps)                                                   [kg/s]
+// With the fluid carrying eps grad p (model A) a fixed bed then has Ergun's (1952) pressure
+// drop exactly: -dp/dx = beta_V u/eps = 150 (1-eps)^2 mu U/(eps^3 d^2) + 1.75 (1-eps) rho U^2
+// /(eps^3 d), U = eps u superficial. Valid: packed and dense beds, eps < 0.8 (Ergun's data
+// 0.4-0.65). The step at eps = 0.8 is Gidaspow's; c is not used.
+double Gidaspow(const DragInput& in, const DragCoeffs& c = DragCoeffs());
+
 // A drag law, as selected by name.
 using DragLaw = double (*)(const DragInput&, const DragCoeffs&);
 
-// The drag laws by name (keyword "dragModel"): BrownLawler, DiFelice, WenYu.
+// The drag laws by name (keyword "dragModel"): BrownLawler, DiFelice, Gidaspow, WenYu.
 const Selector<DragLaw>& dragLaws();
 
 // Shorthand: dragLaws().select(name); throws InputError listing valid names if unknown.

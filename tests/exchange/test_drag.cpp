@@ -136,7 +136,7 @@ TEST(DragSelection, byNameAndUnknownName)
     {
         EXPECT_EQ(e.keyword(), "dragModel");
         EXPECT_EQ(e.value(), "Ergun");
-        EXPECT_EQ(e.valid(), "one of (BrownLawler DiFelice WenYu)");
+        EXPECT_EQ(e.valid(), "one of (BrownLawler DiFelice Gidaspow WenYu)");
     }
 }
 
@@ -174,4 +174,28 @@ TEST(DragInputErrors, nameKeywordAndValue)
     EXPECT_THROW(brownLawlerCD(0.0), InputError);   // C_D is infinite at Re = 0
     EXPECT_THROW(brownLawlerCD(-1.0), InputError);
     EXPECT_THROW(BrownLawler({d, 0.5, 0.1, rhoF, nuF}, {-1.0}), InputError);  // chi < 0
+}
+
+// Gidaspow's dense branch is Ergun's equation: n beta u / eps over a fixed bed (model A) must
+// give Ergun's pressure gradient, here at eps = 0.45, U = 0.01 m/s, to rounding (1e-12).
+TEST(Gidaspow, denseBranchIsErgun)
+{
+    const double d = 1.5e-3, rhoF = 1000.0, nuF = 1e-6, muF = rhoF * nuF, eps = 0.45, U = 0.01;
+    const double u = U / eps;   // interstitial slip of a fixed bed
+    const double beta = Gidaspow({d, eps, u, rhoF, nuF});
+    const double n = (1.0 - eps) / (pi / 6.0 * d * d * d);   // particles per m3
+    const double dpdx = n * beta * u / eps;
+    const double ergun = 150.0 * (1 - eps) * (1 - eps) * muF * U / (eps * eps * eps * d * d)
+                       + 1.75 * (1 - eps) * rhoF * U * U / (eps * eps * eps * d);
+    EXPECT_NEAR(dpdx, ergun, 1e-12 * ergun);
+}
+
+// Above eps = 0.8 Gidaspow is Wen & Yu's law, identically.
+TEST(Gidaspow, diluteBranchIsWenYu)
+{
+    const double d = 1.5e-3, rhoF = 1000.0, nuF = 1e-6;
+    for (double eps : {0.8, 0.9, 1.0})
+    {
+        EXPECT_EQ(Gidaspow({d, eps, 0.05, rhoF, nuF}), WenYu({d, eps, 0.05, rhoF, nuF}));
+    }
 }

@@ -1,6 +1,7 @@
 #include "thermalDEMCloud.H"
 
 #include "wallPolyPatch.H"
+#include "wallFvPatch.H"
 #include "vectorIOField.H"
 #include "scalarIOField.H"
 #include "passiveParticleCloud.H"
@@ -48,6 +49,22 @@ Value selectFrom
     return models.select(name);   // not reached
 }
 
+// Fluid fraction on the boundary: zeroGradient on walls (the bed touches them); 1 on inlets
+// and outlets, which lie outside the bed, so that a velocity given there is the superficial
+// velocity (alphaPhi = phi). Constraint patches (processor, empty) take their own type.
+Foam::wordList alphaPatchTypes(const Foam::fvMesh& mesh)
+{
+    Foam::wordList types(mesh.boundary().size());
+    forAll(types, patchi)
+    {
+        types[patchi] =
+            Foam::isA<Foam::wallFvPatch>(mesh.boundary()[patchi])
+          ? Foam::zeroGradientFvPatchScalarField::typeName
+          : Foam::fixedValueFvPatchScalarField::typeName;
+    }
+    return types;
+}
+
 } // namespace
 
 
@@ -84,7 +101,7 @@ Foam::thermalDEMCloud::thermalDEMCloud
         ),
         mesh_,
         dimensionedScalar("one", dimless, 1),
-        zeroGradientFvPatchScalarField::typeName
+        alphaPatchTypes(U.mesh())
     ),
     Kd_
     (
