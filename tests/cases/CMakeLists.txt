@@ -22,6 +22,6 @@ thermalDEM_add_case_test(pimpleEquivalence.parallel PROCS 2
     COMMAND ${cases}/pimpleEquivalence.sh parallel ${work}/pimpleEquivalence.parallel)
 
 # runCase.sh copies tests/cases/<case>, meshes it, runs thermalDEMFoam and the case's check.py
-foreach(case settlingParticle ergunBed)
+foreach(case settlingParticle ergunBed heatingBed)
     thermalDEM_add_case_test(${case} COMMAND ${cases}/runCase.sh ${case} ${work}/${case})
 endforeach()
