@@ -11,6 +11,7 @@
 #include <fcntl.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -206,14 +207,17 @@ int main(int argc, char** argv)
     const auto e0 = sys.energy();
 
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     sys.run(o.steps);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     const auto e1 = sys.energy();
     const double n = double(sys.particles().nOwned);
     const double rate = n * o.steps / sec;
 
-    std::printf("particles: %ld, steps: %ld, wall time of the steps: %.3f s, neighbour builds: %ld\n",
-                long(n), o.steps, sec, sys.neighbours().builds);
+    std::printf("particles: %ld, steps: %ld, wall time of the steps: %.3f s (cpu %.3f s), "
+                "neighbour builds: %ld\n", long(n), o.steps, sec, cpu, sys.neighbours().builds);
+    std::printf("cost per particle-step: %.1f ns (wall)\n", 1e9 * sec / (double(sys.particles().nOwned) * o.steps));
     long touching = 0;
     touching = sys.neighbours().touching();
     std::printf("neighbour-list pairs: %zu, touching: %ld\n", sys.neighbours().j.size(), touching);

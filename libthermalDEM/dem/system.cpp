@@ -404,7 +404,9 @@ void System::rebuildWallLists()
 void System::computeForces(double dtHist)
 {
     const std::size_t n = p_.size();
-    sumH_.assign(n, 0.0);
+    // Sum of conductances per particle, for the stability report only: kept at set-up.
+    trackConductance_ = dtHist == 0;
+    if (trackConductance_) sumH_.assign(n, 0.0);
     for (std::size_t i = 0; i < n; ++i)
     {
         p_.f[i] = p_.fExt[i];
@@ -600,41 +602,63 @@ void System::pairBatch(double dt)
 void System::scatterContacts(double dtHist)
 {
     const std::size_t nc = batch_.n;
-    const double* rad = p_.radius.data();
-    Vec3* f = p_.f.data();
-    Vec3* tq = p_.torque.data();
-    double* Q = p_.Q.data();
-    double* sumH = sumH_.data();
-    const bool rolling = anyRolling_;
+    const double* __restrict rad = p_.radius.data();
+    Vec3* __restrict f = p_.f.data();
+    Vec3* __restrict tq = p_.torque.data();
+    double* __restrict Q = p_.Q.data();
+    double* __restrict sumH = trackConductance_ ? sumH_.data() : nullptr;
+    const std::uint32_t* __restrict bi = batch_.i.data();
+    const std::uint32_t* __restrict bk = batch_.k.data();
+    const double* __restrict fx = batch_.fx.data();
+    const double* __restrict fy = batch_.fy.data();
+    const double* __restrict fz = batch_.fz.data();
+    const double* __restrict tx = batch_.tx.data();
+    const double* __restrict ty = batch_.ty.data();
+    const double* __restrict tz = batch_.tz.data();
+    const double* __restrict qc = batch_.q.data();
+    const double* __restrict hc = batch_.h.data();
+    const double* __restrict pd = batch_.damp.data();
+    const double* __restrict ps = batch_.slip.data();
     const bool heatImpact = set_.impactHeating, heatFriction = set_.frictionalHeating;
     double damp = 0, slip = 0;
     for (std::size_t c = 0; c < nc; ++c)
     {
-        const std::uint32_t i = batch_.i[c], k = batch_.k[c];
-        const Vec3 F{batch_.fx[c], batch_.fy[c], batch_.fz[c]};
-        const Vec3 tt{batch_.tx[c], batch_.ty[c], batch_.tz[c]};
+        const std::uint32_t i = bi[c], k = bk[c];
+        const Vec3 F{fx[c], fy[c], fz[c]};
+        const Vec3 tt{tx[c], ty[c], tz[c]};
         f[i] += F;
         f[k] -= F;
         tq[i] -= rad[i] * tt;
         tq[k] -= rad[k] * tt;
-        if (rolling)
+        Q[i] += qc[c];
+        Q[k] -= qc[c];
+        damp += pd[c];
+        slip += ps[c];
+    }
+    if (anyRolling_)
+    {
+        for (std::size_t c = 0; c < nc; ++c)
         {
             const Vec3 M{batch_.mx[c], batch_.my[c], batch_.mz[c]};
-            tq[i] += M;
-            tq[k] -= M;
+            tq[bi[c]] += M;
+            tq[bk[c]] -= M;
         }
-        const double q = batch_.q[c], H = batch_.h[c];
-        Q[i] += q;
-        Q[k] -= q;
-        sumH[i] += H;
-        sumH[k] += H;
-        damp += batch_.damp[c];
-        slip += batch_.slip[c];
-        if (heatImpact || heatFriction)
+    }
+    if (sumH)
+    {
+        for (std::size_t c = 0; c < nc; ++c)
         {
-            const double heat = (heatImpact ? batch_.damp[c] : 0.0) + (heatFriction ? batch_.slip[c] : 0.0);
-            Q[i] += 0.5 * heat;        // shared equally by the two bodies
-            Q[k] += 0.5 * heat;
+            sumH[bi[c]] += hc[c];
+            sumH[bk[c]] += hc[c];
+        }
+    }
+    if (heatImpact || heatFriction)
+    {
+        for (std::size_t c = 0; c < nc; ++c)
+        {
+            const double heat = (heatImpact ? pd[c] : 0.0) + (heatFriction ? ps[c] : 0.0);
+            Q[bi[c]] += 0.5 * heat;        // shared equally by the two bodies
+            Q[bk[c]] += 0.5 * heat;
         }
     }
     if (dtHist > 0)
@@ -695,7 +719,7 @@ void System::wallContact(std::size_t i, const Vec3& n, double delta, const PairK
         const double H = K.cond * c.a;
         const double q = H * (th.T - p_.T[i]);
         p_.Q[i] += q;
-        sumH_[i] += H;
+        if (trackConductance_) sumH_[i] += H;
         if (dtHist > 0) wallHeat_ += q * dtHist;
     }
     if (dtHist > 0)

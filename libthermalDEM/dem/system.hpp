@@ -168,7 +168,8 @@ private:
         }
     };
     ContactBatch batch_;
-    std::vector<double> sumH_;                  // per particle, last step [W/K]
+    std::vector<double> sumH_;                  // per particle at set-up [W/K]
+    bool trackConductance_ = true;
     double time_ = 0;
     long steps_ = 0;
     double dissipated_ = 0, frictionHeat_ = 0, impactHeat_ = 0, wallHeat_ = 0;
