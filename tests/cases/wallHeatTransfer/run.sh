@@ -7,6 +7,8 @@
 #   given/  the case as it is (Uref 0.1 m/s in the dictionary)            -> check.py
 #   field/  the same without Uref: the velocity is taken from the field
 #           (|mean alpha U| = the plug flow's 0.1 m/s)                    -> check.py --reference given
+#   b042/   the same with the alternative exponent b 0.42 (h_w 0.53 times as large): the
+#           dictionary's exponent is the one applied                      -> check.py
 #   noB/, badD/  bad input: no exponent b, D -0.01: the solver must stop with a FatalIOError
 #           naming the keyword (and the value)
 set -euo pipefail
@@ -31,6 +33,12 @@ sed -i '/^ *Uref  *0.1;/d' "$work/field/0/T"
 ! grep -q 'Uref ' <(sed 's|//.*||' "$work/field/0/T") || { echo "FAIL: Uref not removed"; exit 1; }
 (cd "$work/field" && thermalDEMFoam > log.thermalDEMFoam 2>&1)
 python3 "$here/check.py" "$work/field" --reference "$work/given" || status=1
+
+setup b042
+sed -i 's/^\( *\)b  *0.53;/\1b       0.42;/' "$work/b042/0/T"
+grep -q '^ *b  *0.42;' "$work/b042/0/T" || { echo "FAIL: b not changed"; exit 1; }
+(cd "$work/b042" && thermalDEMFoam > log.thermalDEMFoam 2>&1)
+python3 "$here/check.py" "$work/b042" || status=1
 
 badInput() {  # badInput <name> <sed script for 0/T> <expected message (grep -F)>
     setup "$1"
