@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""Self-check of a heating run of this tutorial (Allrun.short runs it on the short variant,
+Allrun on the full run). Exit status 1 if a check fails. Every bound and its reason:
+
+  particles   the count in the last lagrangian output equals the 2244 of the settled bed:
+              the DEM neither creates nor removes particles, a particle leaving the mesh
+              stops the solver, so any other count is a lost particle. Exact.
+  energy      bed.dat's relative residual of the heat balance (heat in through the inlet and
+              outlet = change of fluid + particle heat) stays below ENERGY_TOL at every
+              coupling step. The particle-fluid exchange is exact to round-off; what is left
+              is the fluid's continuity error (ddt(alpha) + div(alphaPhi), set by the pressure
+              solver's tolerance 1e-8) times the temperature spread: ~1e-6 relative.
+  monitor T   the fluid temperature on a plane above the settled bed (area average,
+              postProcessing/monitorT) rises towards the inlet's 100 C without falling back by
+              more than MONO_TOL (bed mixing carries back some cooler water: a few 0.1 K), and
+              has risen by at least RISE_MIN of the inlet-bed difference by the end.
+  outlet T    bounded by the inlet and initial temperatures within BOUND_TOL (the scheme is
+              bounded: limitedLinear, the exchange is exact), non-decreasing within MONO_TOL;
+              with 8 s or more of heating also risen by RISE_MIN (the water needs about
+              0.75 m / 0.187 m/s = 4 s to cross the column, so a shorter run only sees the
+              monitor plane rise).
+  particles T mean particle temperature non-decreasing (all water is at least as warm as
+              the bed while heating) to 1e-9 K, and every particle between 25 C and 100 C.
+
+    python3 check.py <case>
+"""
+import sys
+
+import lfb
+
+N_PARTICLES = 2244
+T_IN, T_0 = 373.15, 298.15
+ENERGY_TOL = 1e-5
+MONO_TOL = 0.5          # [K]
+BOUND_TOL = 0.05        # [K]
+RISE_MIN = 0.5          # of T_IN - T_0
+
+failed = []
+
+
+def check(ok, what):
+    print('  %s  %s' % ('PASS' if ok else 'FAIL', what))
+    if not ok:
+        failed.append(what)
+
+
+def largest_drop(T):
+    """Largest fall below the running maximum [K]."""
+    top, drop = -1e30, 0.0
+    for x in T:
+        top = max(top, x)
+        drop = max(drop, top - x)
+    return drop
+
+
+def rising(name, t, T, t_heat):
+    rise = (T[-1] - T_0) / (T_IN - T_0)
+    print('%s: %d samples to t = %.3g s, T %.3f -> %.3f K (max %.3f K), rise %.3f of '
+          'T_in - T_0, largest drop %.3g K' % (name, len(T), t[-1], T[0], T[-1], max(T), rise,
+                                               largest_drop(T)))
+    check(min(T) >= T_0 - BOUND_TOL and max(T) <= T_IN + BOUND_TOL,
+          '%s T within [%.2f, %.2f] K +- %.2f K' % (name, T_0, T_IN, BOUND_TOL))
+    check(largest_drop(T) <= MONO_TOL, '%s T non-decreasing within %.2f K' % (name, MONO_TOL))
+    return rise
+
+
+def main():
+    case = sys.argv[1] if len(sys.argv) > 1 else 'run'
+    bed = lfb.read_bed(case)
+    t_end = bed['time'][-1]
+    heat = [k for k, x in enumerate(bed['time']) if x <= 15.0]
+    print('check.py: %s, %d coupling steps to t = %g s' % (case, len(bed['time']), t_end))
+
+    name, x, Tp = lfb.last_cloud(case)
+    print('particles: %d at t = %s s (expected %d)' % (len(x), name, N_PARTICLES))
+    check(len(x) == N_PARTICLES, 'no particle lost')
+
+    rel = bed['relResidual']
+    worst = max(abs(r) for r in rel)
+    print('energy: relResidual last %.3g, max |.| %.3g; E_particles %.4g J, E_in %.4g J'
+          % (rel[-1], worst, bed['E_particles'][-1], bed['E_in'][-1]))
+    check(worst < ENERGY_TOL, 'energy balance |relResidual| < %g at every step' % ENERGY_TOL)
+
+    t, T = lfb.surface_average(case, 'monitorT')
+    t, T = zip(*[(a, b) for a, b in zip(t, T) if a <= 15.0])
+    r = rising('monitor plane', t, T, 15.0)
+    check(r >= RISE_MIN, 'monitor plane T risen by >= %.2f of T_in - T_0' % RISE_MIN)
+
+    t, T = lfb.outlet_temperature(case)
+    t, T = zip(*[(a, b) for a, b in zip(t, T) if a <= 15.0])
+    r = rising('outlet', t, T, 15.0)
+    if t[-1] >= 8.0:
+        check(r >= RISE_MIN, 'outlet T risen by >= %.2f of T_in - T_0' % RISE_MIN)
+
+    Tm = [bed['Tp_mean'][k] for k in heat]
+    print('particle T: mean %.3f -> %.3f K, min %.3f, max %.3f K at t = %g s'
+          % (Tm[0], Tm[-1], bed['Tp_min'][heat[-1]], bed['Tp_max'][heat[-1]],
+             bed['time'][heat[-1]]))
+    check(largest_drop(Tm) <= 1e-9, 'mean particle T non-decreasing while heating')
+    check(min(Tp) >= T_0 - 1e-9 and max(Tp) <= T_IN + 1e-9,
+          'particle temperatures within [%.2f, %.2f] K' % (T_0, T_IN))
+
+    if failed:
+        print('check.py: %d check(s) FAILED' % len(failed))
+        sys.exit(1)
+    print('check.py: all checks passed')
+
+
+if __name__ == '__main__':
+    main()

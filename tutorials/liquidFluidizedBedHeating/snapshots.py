@@ -1,0 +1,91 @@
+# ParaView (pvbatch) script: particles coloured by temperature beside the fluid temperature
+# field at 0, 2, 5, 10 and 15 s (the seed's Figs. 3-4), from the case's own output through
+# ParaView's OpenFOAM reader, so what a user opens in ParaView is what this shows.
+#     xvfb-run -a pvbatch snapshots.py <case>          (writes <case>/plots/snapshot_*.png)
+import os
+import sys
+
+from paraview.simple import (OpenFOAMReader, ExtractBlock, Glyph, Transform, Show, Hide,
+                             CreateView, GetColorTransferFunction, SaveScreenshot, Text,
+                             GetAnimationScene, GetScalarBar)
+
+case = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else 'run')
+times_wanted = [float(a) for a in sys.argv[2:]] or [0, 2, 5, 10, 15]
+foam = os.path.join(case, os.path.basename(case) + '.foam')
+if not os.path.exists(foam):
+    open(foam, 'w').close()
+out = os.path.join(case, 'plots')
+os.makedirs(out, exist_ok=True)
+
+reader = OpenFOAMReader(FileName=foam)
+reader.SkipZeroTime = 0
+reader.MeshRegions = ['internalMesh', 'lagrangian/thermalDEMCloud']
+reader.CellArrays = ['T', 'alpha']
+reader.LagrangianArrays = ['T', 'd']
+reader.UpdatePipelineInformation()
+available = list(reader.TimestepValues)
+
+fluid = ExtractBlock(Input=reader)
+fluid.Selectors = ['/Root/internalMesh']
+parts = ExtractBlock(Input=reader)
+parts.Selectors = ['/Root/lagrangian/thermalDEMCloud']
+spheres = Glyph(Input=parts, GlyphType='Sphere')
+spheres.ScaleArray = ['POINTS', 'd']
+spheres.ScaleFactor = 1.0
+spheres.GlyphMode = 'All Points'
+spheres.GlyphType.ThetaResolution = 12
+spheres.GlyphType.PhiResolution = 12
+moved = Transform(Input=fluid)
+moved.Transform.Translate = [0.065, 0, 0]      # fluid field to the right of the particles
+
+view = CreateView('RenderView')
+view.ViewSize = [520, 1500]
+view.OrientationAxesVisibility = 0
+view.Background = [1, 1, 1]
+try:
+    view.UseColorPaletteForBackground = 0
+except AttributeError:
+    pass
+lut = GetColorTransferFunction('T')
+lut.ApplyPreset('Jet', True)
+lut.RescaleTransferFunction(298.15, 373.15)
+lut.AutomaticRescaleRangeMode = 'Never'
+
+sd = Show(spheres, view)
+sd.ColorArrayName = ['POINTS', 'T']
+sd.LookupTable = lut
+fd = Show(moved, view)
+fd.ColorArrayName = ['CELLS', 'T']
+fd.LookupTable = lut
+bar = GetScalarBar(lut, view)
+bar.Title = 'T [K]'
+bar.TitleColor = [0, 0, 0]
+bar.LabelColor = [0, 0, 0]
+bar.Visibility = 1
+label = Text()
+ld = Show(label, view)
+ld.Color = [0, 0, 0]
+ld.FontSize = 14
+ld.WindowLocation = 'Upper Center'
+
+view.CameraPosition = [0.058, 0.375, 1.2]
+view.CameraFocalPoint = [0.058, 0.375, 0]
+view.CameraViewUp = [0, 1, 0]
+view.CameraParallelProjection = 1
+view.CameraParallelScale = 0.39
+
+scene = GetAnimationScene()
+scene.UpdateAnimationUsingDataTimeSteps()
+written = []
+for t in times_wanted:
+    near = [a for a in available if abs(a - t) < 1e-6]
+    if not near:
+        print('snapshots.py: no output at t = %g s, skipped' % t)
+        continue
+    scene.AnimationTime = near[0]
+    view.ViewTime = near[0]
+    label.Text = 't = %g s   particles | fluid T' % t
+    name = os.path.join(out, 'snapshot_t%05.2f.png' % t)
+    SaveScreenshot(name, view, ImageResolution=[520, 1500])
+    written.append(name)
+print('snapshots.py: wrote %s' % ' '.join(written))
