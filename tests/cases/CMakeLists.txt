@@ -25,3 +25,14 @@ thermalDEM_add_case_test(pimpleEquivalence.parallel PROCS 2
 foreach(case settlingParticle ergunBed heatingBed)
     thermalDEM_add_case_test(${case} COMMAND ${cases}/runCase.sh ${case} ${work}/${case})
 endforeach()
+
+# fluid-wall heat transfer boundary condition (runs its variants itself)
+thermalDEM_add_case_test(wallHeatTransfer
+    COMMAND ${cases}/wallHeatTransfer/run.sh ${work}/wallHeatTransfer)
+
+# bad input: each variant must stop with a message naming what is wrong (badInput.sh)
+foreach(variant misspeltKeyword unknownDragModel badRestitution demStepAboveLimit
+        cfdStepNotMultiple particleOutsideMesh missingWallEntry porosityBelowFloor)
+    thermalDEM_add_case_test(badInput.${variant}
+        COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
+endforeach()

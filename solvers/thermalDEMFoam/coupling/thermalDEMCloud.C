@@ -168,7 +168,9 @@ Foam::thermalDEMCloud::thermalDEMCloud
     );
     search_.reset(new meshSearch(mesh_));
 
+    startTimeIndex_ = mesh_.time().startTimeIndex();
     readSettings();
+    checkSubSteps(mesh_.time().deltaTValue());
     buildSystem();
 
     // Initial state: void fraction and coefficients for the first step
@@ -462,11 +464,11 @@ void Foam::thermalDEMCloud::locate()
 
     if (nOutside)
     {
-        const_cast<Time&>(mesh_.time()).writeNow();
+        const word written = writeBeforeStop();
         FatalErrorInFunction
             << nOutside << " particles are outside the mesh at t = "
             << mesh_.time().timeName() << " (first ids:" << first.str().c_str() << ")."
-            << nl << "    The last time step was written." << nl << exit(FatalError);
+            << nl << "    " << written << nl << exit(FatalError);
     }
 }
 
@@ -535,13 +537,13 @@ void Foam::thermalDEMCloud::voidFraction()
 
     if (aMin < alphaMin_)
     {
-        const_cast<Time&>(mesh_.time()).writeNow();
+        const word written = writeBeforeStop();
         FatalErrorInFunction
             << "fluid fraction " << aMin << " in cell " << cMin << " at "
             << mesh_.C()[cMin] << " is below alphaMin " << alphaMin_
             << " (constant/thermalDEMProperties) at t = " << mesh_.time().timeName() << nl
-            << "    Use larger cells or cellVoidFraction divided; the last time step"
-            << " was written." << nl << exit(FatalError);
+            << "    Use larger cells or cellVoidFraction divided. " << written << nl
+            << exit(FatalError);
     }
 }
 
@@ -640,17 +642,7 @@ void Foam::thermalDEMCloud::evolve(scalar dt)
 {
     if (!active_) return;
 
-    const scalar ratio = dt/demDeltaT_;
-    nSubSteps_ = label(std::round(ratio));
-    if (nSubSteps_ < 1 || mag(ratio - nSubSteps_) > 1e-6*ratio)
-    {
-        const_cast<Time&>(mesh_.time()).writeNow();
-        FatalIOErrorInFunction(dict_())
-            << "the CFD deltaT " << dt << " is not a whole multiple of demDeltaT "
-            << demDeltaT_ << " (ratio " << ratio << ")" << nl
-            << "    Set system/controlDict deltaT to n*demDeltaT, with adjustTimeStep no"
-            << nl << exit(FatalIOError);
-    }
+    checkSubSteps(dt);
 
     clock_.start(phaseClock::interpolate);
     auto& P = sys_->particles();
@@ -692,6 +684,58 @@ void Foam::thermalDEMCloud::evolve(scalar dt)
 
     depositImpulses(dt);
     lastStepDeltaT_ = dt;
+    warnRadiation();
+}
+
+
+void Foam::thermalDEMCloud::checkSubSteps(scalar dt)
+{
+    const scalar ratio = dt/demDeltaT_;
+    nSubSteps_ = label(std::round(ratio));
+    if (nSubSteps_ < 1 || mag(ratio - nSubSteps_) > 1e-6*ratio)
+    {
+        const word written = writeBeforeStop();
+        FatalIOErrorInFunction(dict_())
+            << "the CFD deltaT " << dt << " is not a whole multiple of demDeltaT "
+            << demDeltaT_ << " (ratio " << ratio << ")" << nl
+            << "    Set system/controlDict deltaT to n*demDeltaT, with adjustTimeStep no. "
+            << written << nl << exit(FatalIOError);
+    }
+}
+
+
+void Foam::thermalDEMCloud::warnRadiation()
+{
+    // Radiation is not modelled; the seed neglects it below 400 C. Say so once.
+    if (radiationWarned_) return;
+    const auto& P = sys_->particles();
+    scalar Tmax = T_ ? gMax(T_->primitiveField()) : -GREAT;
+    for (std::size_t i = 0; i < P.nOwned; ++i) Tmax = max(Tmax, P.T[i]);
+    Tmax = returnReduce(Tmax, maxOp<scalar>());
+    if (Tmax > 673.15)
+    {
+        radiationWarned_ = true;
+        WarningInFunction
+            << "temperature " << Tmax << " K exceeds 673.15 K (400 C) at t = "
+            << mesh_.time().timeName() << ": radiation, which thermalDEMFoam does not model,"
+            << " is no longer negligible (the seed neglects it below 400 C)" << endl;
+    }
+}
+
+
+Foam::word Foam::thermalDEMCloud::writeBeforeStop() const
+{
+    // Nothing is lost: a run stopping after it has advanced writes its current state
+    // (fields and particles); at the start time there is nothing new to write.
+    Time& runTime = const_cast<Time&>(mesh_.time());
+    if (runTime.timeIndex() > startTimeIndex_)
+    {
+        Info<< "thermalDEM: stopping; writing time " << runTime.timeName() << nl;
+        writeParticles();
+        runTime.writeNow();
+        return "The state at t = " + runTime.timeName() + " was written.";
+    }
+    return "Nothing was written (the run had not advanced).";
 }
 
 

@@ -88,6 +88,8 @@ private:
     label nSubSteps_ = 0;
     scalar alphaMin_ = 0;
     bool frozen_ = false;
+    label startTimeIndex_ = 0;
+    bool radiationWarned_ = false;
 
     std::unique_ptr<thermalDEM::System> sys_;
     autoPtr<meshSearch> search_;
@@ -124,6 +126,9 @@ private:
     void addWalls();
     void addParticles();
     [[noreturn]] void fail(const std::string& msg) const;
+    void checkSubSteps(scalar dt);
+    word writeBeforeStop() const;
+    void warnRadiation();
 
     // Steps of a coupling step
     void locate();
