@@ -84,15 +84,16 @@ std::vector<Sphere> load(const std::string& file)
 // spheres that would cross the new wall. Returns the box length along x.
 double resize(std::vector<Sphere>& s, long n, double Lx)
 {
-    if (n <= 0) return Lx;
     const long base = long(s.size());
+    if (n <= 0 || n == base) return Lx;
     const long tiles = (n + base - 1) / base;
     std::vector<Sphere> t;
     for (long k = 0; k < tiles; ++k)
         for (const auto& p : s) t.push_back({{p.x.x + k * Lx, p.x.y, p.x.z}, p.r});
     const double L = Lx * double(n) / double(base);
     s.clear();
-    for (const auto& p : t) if (p.x.x + p.r <= L) s.push_back(p);
+    // keep spheres whose overlap with the new wall would be below 2 % of the radius
+    for (const auto& p : t) if (p.x.x + 0.98 * p.r <= L) s.push_back(p);
     return L;
 }
 

@@ -7,6 +7,7 @@ list(APPEND THERMALDEM_SOURCES
     dem/particles.cpp
     dem/stability.cpp
     dem/system.cpp
+    dem/history.cpp
     dem/walls.cpp
 )
 # The contact loops call sqrt on values that are never negative; without errno handling the

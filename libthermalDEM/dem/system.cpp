@@ -918,18 +918,57 @@ EnergyBudget System::energy() const
     return E;
 }
 
+namespace {
+// Spread the low 21 bits of v so that two zero bits separate each (Morton / Z-order code).
+std::uint64_t spreadBits(std::uint64_t v)
+{
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+}
+}
+
 void System::sortSpatially()
 {
-    nl_.rebuild(p_, set_.skin, anyRolling_);
-    const std::vector<std::uint32_t>& cells = nl_.cellOrder();
-    std::vector<std::size_t> order;
-    order.reserve(p_.size());
-    for (std::uint32_t k : cells) if (k < p_.nOwned) order.push_back(k);
-    for (std::uint32_t k : cells) if (k >= p_.nOwned) order.push_back(k);
+    // Morton order of the cells of a grid one particle diameter wide: particles close in
+    // space are close in memory in all three directions, so a contact's two particles (and
+    // the next contacts') share cache lines.
+    const std::size_t n = p_.size();
+    if (n == 0) return;
+    Vec3 lo{1e300, 1e300, 1e300};
+    double rmax = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        lo = {std::min(lo.x, p_.x[i].x), std::min(lo.y, p_.x[i].y), std::min(lo.z, p_.x[i].z)};
+        rmax = std::max(rmax, p_.radius[i]);
+    }
+    const double h = std::max(2 * rmax, 1e-300);
+    std::vector<std::pair<std::uint64_t, std::size_t>> key(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        auto q = [&](double a, double l) { return std::uint64_t(std::max(0.0, (a - l) / h)); };
+        const std::uint64_t m = spreadBits(q(p_.x[i].x, lo.x)) | spreadBits(q(p_.x[i].y, lo.y)) << 1
+                              | spreadBits(q(p_.x[i].z, lo.z)) << 2;
+        // owned before ghosts, then Morton code, then gid for a deterministic order
+        key[i] = {(std::uint64_t(i >= p_.nOwned) << 63) | m, i};
+    }
+    std::sort(key.begin(), key.end(), [&](const auto& a, const auto& b)
+    {
+        return a.first != b.first ? a.first < b.first : p_.gid[a.second] < p_.gid[b.second];
+    });
+    std::vector<std::size_t> order(n);
+    for (std::size_t k = 0; k < n; ++k) order[k] = key[k].second;
     p_.permute(order);
-    std::vector<double> h(sumH_.size());
-    for (std::size_t k = 0; k < order.size() && k < h.size(); ++k) h[k] = sumH_[order[k]];
-    sumH_.swap(h);
+    if (sumH_.size() == n)
+    {
+        std::vector<double> s(n);
+        for (std::size_t k = 0; k < n; ++k) s[k] = sumH_[order[k]];
+        sumH_.swap(s);
+    }
     rebuildLists();     // history follows by gid
 }
 

@@ -126,6 +126,23 @@ public:
     // Index of the particle with this gid, or -1.
     long indexOf(std::int64_t gid) const;
 
+    // Contact history of every touching contact of the owned particles, for restart (and
+    // migration): what a run must carry to continue bit for bit. Defined in dem/history.cpp.
+    struct ContactRecord
+    {
+        enum Kind : int { pair = 0, plane = 1, triangle = 2 };
+        std::int64_t gid;       // the particle
+        int kind;
+        std::int64_t other;     // partner gid (pair), plane index or mesh index
+        int tri;                // triangle index (triangle), else 0
+        ContactState state;
+    };
+    std::vector<ContactRecord> contactHistory() const;
+    // Put records back after initialise(); records of contacts not in the lists (particles
+    // no longer near each other) are ignored. Returns the wall records applied plus the pair
+    // records handed to the neighbour list.
+    std::size_t restoreContactHistory(const std::vector<ContactRecord>& records);
+
 private:
     MaterialTable mats_;
     DEMSettings set_;
