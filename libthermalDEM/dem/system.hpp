@@ -61,6 +61,22 @@ struct DEMSettings
     std::function<void(const std::string&)> log;
 };
 
+// Everything a particle takes with it when it moves to another owner (domain decomposition):
+// its state, its last forces (velocity Verlet needs them), its coupling fields, and the history
+// of its contacts, keyed by partner gid, including the pairs its partners hold for it.
+struct ParticleRecord
+{
+    ParticleInit init;
+    Vec3 f, torque;
+    double Q = 0;
+    Vec3 fExt, uFluid, fluidImpulse;
+    double qExt = 0, beta = 0, hS = 0, TFluid = 0, fluidHeat = 0;
+    std::vector<HistoryRecord> ownPairs;        // pairs listed on this particle
+    std::vector<HistoryRecord> heldByPartners;  // pairs listed on the partner (partner gid)
+    struct Wall { bool mesh; std::uint32_t wall, tri; ContactState state; };
+    std::vector<Wall> walls;
+};
+
 // Running sums of energies [J] for budgets and tests.
 struct EnergyBudget
 {
@@ -125,6 +141,11 @@ public:
 
     // Index of the particle with this gid, or -1.
     long indexOf(std::int64_t gid) const;
+
+    // Migration: take particle i out (with its contact history), or put a record in (as owned
+    // or ghost). extract + insert of the same record continues the run as if nothing happened.
+    ParticleRecord extractParticle(std::size_t i);
+    std::size_t insertParticle(const ParticleRecord& r, bool ghost = false);
 
     // Contact history of every touching contact of the owned particles, for restart (and
     // migration): what a run must carry to continue bit for bit. Defined in dem/history.cpp.

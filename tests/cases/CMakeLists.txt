@@ -36,3 +36,6 @@ foreach(variant misspeltKeyword unknownDragModel badRestitution demStepAboveLimi
     thermalDEM_add_case_test(badInput.${variant}
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
 endforeach()
+
+# restart (startFrom latestTime) equals the uninterrupted run bit for bit
+thermalDEM_add_case_test(restart COMMAND ${cases}/restart.sh ${work}/restart)

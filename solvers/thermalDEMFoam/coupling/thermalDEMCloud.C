@@ -6,6 +6,9 @@
 #include "scalarIOField.H"
 #include "passiveParticleCloud.H"
 #include "labelIOField.H"
+#include "OFstream.H"
+
+#include <fstream>
 
 #include "common/error.hpp"
 #include "exchange/particleForces.hpp"
@@ -176,6 +179,25 @@ Foam::thermalDEMCloud::thermalDEMCloud
     // Initial state: void fraction and coefficients for the first step
     locate();
     voidFraction();
+
+    // A restart continues the coupling where it stopped: the fluid fraction the last step
+    // used (the old time of the next) and the drag impulses it deposited
+    auto readIfPresent = [&](auto& field)
+    {
+        using fieldType = std::decay_t<decltype(field)>;
+        IOobject io
+        (
+            field.name(), mesh_.time().timeName(), mesh_, IOobject::MUST_READ,
+            IOobject::NO_WRITE, false
+        );
+        if (io.typeHeaderOk<fieldType>(true))
+        {
+            field == fieldType(io, mesh_);
+            Info<< "thermalDEM: restart reads " << field.name() << nl;
+        }
+    };
+    readIfPresent(alpha_);
+    readIfPresent(Fd_);
 }
 
 
@@ -284,6 +306,7 @@ void Foam::thermalDEMCloud::buildSystem()
         addWalls();
         addParticles();
         sys_->initialise();
+        restoreRestartState();
     }
     catch (const thermalDEM::InputError& err)
     {
@@ -406,6 +429,16 @@ void Foam::thermalDEMCloud::addParticles()
         d = scalarIOField(read("d"));
         T = scalarIOField(read("T"));
         id = labelIOField(read("id"));
+        // exact state beyond OpenFOAM's barycentric positions, when written by us
+        if (isFile(cloudDir/"position"))
+        {
+            x = vectorIOField(read("position"));
+            restart_.reset(new restartState);
+            restart_->f = vectorIOField(read("f"));
+            restart_->torque = vectorIOField(read("torque"));
+            restart_->Q = scalarIOField(read("Q"));
+            restart_->history = readContactHistory(cloudDir/"contactHistory");
+        }
         Info<< "thermalDEM: restarting " << x.size() << " particles from " << cloudDir << nl;
     }
     else
@@ -819,12 +852,93 @@ void Foam::thermalDEMCloud::writeParticles() const
         T[i] = P.T[i];
         id[i] = label(P.gid[i]);
     }
+    // restart state: exact positions, the last step's force, torque and heat rate (velocity
+    // Verlet starts from them) and the contact histories
+    vectorIOField x(io("position"), np), f(io("f"), np), torque(io("torque"), np);
+    scalarIOField Q(io("Q"), np);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        x[i] = toVector(P.x[i]);
+        f[i] = toVector(P.f[i]);
+        torque[i] = toVector(P.torque[i]);
+        Q[i] = P.Q[i];
+    }
     c.write();
-    U.write();
-    omega.write();
-    d.write();
-    T.write();
-    id.write();
+    for (const regIOobject* o :
+         {static_cast<regIOobject*>(&U), static_cast<regIOobject*>(&omega),
+          static_cast<regIOobject*>(&d), static_cast<regIOobject*>(&T),
+          static_cast<regIOobject*>(&id), static_cast<regIOobject*>(&x),
+          static_cast<regIOobject*>(&f), static_cast<regIOobject*>(&torque),
+          static_cast<regIOobject*>(&Q)})
+    {
+        o->write();
+    }
+    writeContactHistory(c.objectPath()/"contactHistory");
+}
+
+
+void Foam::thermalDEMCloud::writeContactHistory(const fileName& file) const
+{
+    // One touching contact a line; the class name keeps decomposePar and ParaView off it.
+    const auto records = sys_->contactHistory();
+    mkDir(file.path());
+    OFstream os(file);
+    os.precision(17);
+    os  << "FoamFile\n{\n    version 2.0;\n    format ascii;\n"
+        << "    class thermalDEMContactHistory;\n    object contactHistory;\n}\n"
+        << "// gid kind(0 pair, 1 plane, 2 triangle) other tri shear(3) roll(3) vn0\n"
+        << "records " << label(records.size()) << nl;
+    for (const auto& r : records)
+    {
+        os  << label(r.gid) << ' ' << r.kind << ' ' << label(r.other) << ' ' << r.tri << ' '
+            << r.state.shear.x << ' ' << r.state.shear.y << ' ' << r.state.shear.z << ' '
+            << r.state.roll.x << ' ' << r.state.roll.y << ' ' << r.state.roll.z << ' '
+            << r.state.vn0 << nl;
+    }
+}
+
+
+std::vector<thermalDEM::System::ContactRecord>
+Foam::thermalDEMCloud::readContactHistory(const fileName& file)
+{
+    std::vector<thermalDEM::System::ContactRecord> records;
+    std::ifstream is(file);
+    std::string word;
+    while (is >> word && word != "records") {}
+    long n = 0;
+    is >> n;
+    for (long k = 0; k < n && is; ++k)
+    {
+        thermalDEM::System::ContactRecord r;
+        is  >> r.gid >> r.kind >> r.other >> r.tri
+            >> r.state.shear.x >> r.state.shear.y >> r.state.shear.z
+            >> r.state.roll.x >> r.state.roll.y >> r.state.roll.z >> r.state.vn0;
+        records.push_back(r);
+    }
+    if (!is || long(records.size()) != n)
+    {
+        FatalErrorInFunction
+            << "cannot read " << n << " contact records from " << file << nl
+            << exit(FatalError);
+    }
+    return records;
+}
+
+
+void Foam::thermalDEMCloud::restoreRestartState()
+{
+    if (!restart_.valid()) return;
+    auto& P = sys_->particles();
+    for (std::size_t i = 0; i < P.nOwned; ++i)
+    {
+        P.f[i] = toVec3(restart_->f[i]);
+        P.torque[i] = toVec3(restart_->torque[i]);
+        P.Q[i] = restart_->Q[i];
+    }
+    const std::size_t k = sys_->restoreContactHistory(restart_->history);
+    Info<< "thermalDEM: restored forces, heat rates and " << label(k) << " of "
+        << label(restart_->history.size()) << " contact histories" << nl;
+    restart_.clear();
 }
 
 

@@ -120,6 +120,15 @@ private:
 
     phaseClock clock_;
 
+    // State read at a restart, applied after the system is initialised
+    struct restartState
+    {
+        vectorField f, torque;
+        scalarField Q;
+        std::vector<thermalDEM::System::ContactRecord> history;
+    };
+    autoPtr<restartState> restart_;
+
     // Set-up
     void readSettings();
     void buildSystem();
@@ -128,6 +137,9 @@ private:
     [[noreturn]] void fail(const std::string& msg) const;
     void checkSubSteps(scalar dt);
     word writeBeforeStop() const;
+    void restoreRestartState();
+    void writeContactHistory(const fileName& file) const;
+    static std::vector<thermalDEM::System::ContactRecord> readContactHistory(const fileName&);
     void warnRadiation();
 
     // Steps of a coupling step
