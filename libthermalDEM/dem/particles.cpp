@@ -1,6 +1,7 @@
 #include "dem/particles.hpp"
 
 #include <algorithm>
+#include <type_traits>
 
 namespace thermalDEM {
 
@@ -59,7 +60,7 @@ void Particles::permute(const std::vector<std::size_t>& order)
 {
     forEachField(*this, [&order](auto& a)
     {
-        auto b = a;
+        std::remove_reference_t<decltype(a)> b(order.size());
         for (std::size_t k = 0; k < order.size(); ++k) b[k] = a[order[k]];
         a.swap(b);
     });

@@ -63,7 +63,8 @@ struct Particles
     // Owned particles must be added before ghosts (ghost = true appends after them).
     void add(const ParticleInit& p, double rho, double cp, bool ghost = false);
 
-    // Reorder: new index k holds the particle that was at order[k].
+    // Reorder: new index k holds the particle that was at order[k] (order may be shorter than
+    // size(): the particles not in it are dropped).
     void permute(const std::vector<std::size_t>& order);
 
     // Remove particle i (swap with the last of its kind and pop).

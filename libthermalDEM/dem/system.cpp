@@ -972,6 +972,90 @@ void System::sortSpatially()
     rebuildLists();     // history follows by gid
 }
 
+ParticleRecord System::extractParticle(std::size_t i)
+{
+    ParticleRecord r;
+    const Particles& p = p_;
+    r.init.gid = p.gid[i];
+    r.init.x = p.x[i];
+    r.init.v = p.v[i];
+    r.init.omega = p.omega[i];
+    r.init.radius = p.radius[i];
+    r.init.T = p.T[i];
+    r.init.material = p.material[i];
+    r.f = p.f[i];
+    r.torque = p.torque[i];
+    r.Q = p.Q[i];
+    r.fExt = p.fExt[i];
+    r.uFluid = p.uFluid[i];
+    r.fluidImpulse = p.fluidImpulse[i];
+    r.qExt = p.qExt[i];
+    r.beta = p.beta[i];
+    r.hS = p.hS[i];
+    r.TFluid = p.TFluid[i];
+    r.fluidHeat = p.fluidHeat[i];
+    if (!nl_.start.empty())
+    {
+        r.ownPairs = nl_.history(i);
+        for (std::size_t e = 0; e < nl_.j.size(); ++e)
+        {
+            if (nl_.j[e] != i || nl_.vn0[e] == 0) continue;
+            ContactState s;
+            s.shear = nl_.shear[e];
+            s.vn0 = nl_.vn0[e];
+            if (!nl_.roll.empty()) s.roll = nl_.roll[e];
+            r.heldByPartners.push_back({p.gid[nl_.owner[e]], s});
+        }
+    }
+    auto walls = [&](const WallList& L, bool mesh)
+    {
+        if (i + 1 >= L.start.size()) return;
+        for (std::uint32_t e = L.start[i]; e < L.start[i + 1]; ++e)
+            if (L.state[e].vn0 != 0) r.walls.push_back({mesh, L.wall[e], L.tri[e], L.state[e]});
+    };
+    walls(planeList_, false);
+    walls(triList_, true);
+    p_.remove(i);
+    if (initialised_) rebuildLists();
+    return r;
+}
+
+std::size_t System::insertParticle(const ParticleRecord& r, bool ghost)
+{
+    addParticle(r.init, ghost);
+    const std::size_t i = std::size_t(indexOf(r.init.gid));
+    Particles& p = p_;
+    p.f[i] = r.f;
+    p.torque[i] = r.torque;
+    p.Q[i] = r.Q;
+    p.fExt[i] = r.fExt;
+    p.uFluid[i] = r.uFluid;
+    p.fluidImpulse[i] = r.fluidImpulse;
+    p.qExt[i] = r.qExt;
+    p.beta[i] = r.beta;
+    p.hS[i] = r.hS;
+    p.TFluid[i] = r.TFluid;
+    p.fluidHeat[i] = r.fluidHeat;
+    if (!initialised_) return i;
+    nl_.restore(i, r.ownPairs, p_);
+    for (const auto& h : r.heldByPartners)
+    {
+        const long k = indexOf(h.partnerGid);
+        if (k < 0) continue;
+        nl_.restore(std::size_t(k), {{r.init.gid, h.state}}, p_);
+    }
+    auto walls = [&](WallList& L, bool mesh)
+    {
+        if (i + 1 >= L.start.size()) return;
+        for (std::uint32_t e = L.start[i]; e < L.start[i + 1]; ++e)
+            for (const auto& w : r.walls)
+                if (w.mesh == mesh && w.wall == L.wall[e] && w.tri == L.tri[e]) L.state[e] = w.state;
+    };
+    walls(planeList_, false);
+    walls(triList_, true);
+    return i;
+}
+
 long System::indexOf(std::int64_t gid) const
 {
     for (std::size_t i = 0; i < p_.size(); ++i) if (p_.gid[i] == gid) return long(i);

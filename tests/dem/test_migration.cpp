@@ -1,0 +1,98 @@
+// Migration: a particle taken out and put back mid-contact (as it would move from one owner to
+// another) carries its contact history, so the run continues exactly as without migration.
+#include "impact.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace thermalDEM;
+using namespace thermalDEM::test;
+
+namespace {
+
+System scene()
+{
+    MaterialTable mats;
+    Material m = material("glass", 1e7, 0.3, 2500, 0.3, 0.5);
+    m.muRoll = 0.05;
+    mats.add(m);
+    DEMSettings s = quietSettings(2e-6);
+    s.gravity = {0, 0, -9.81};
+    System sys(mats, s);
+    ParticleInit a, b, c;
+    a.radius = b.radius = c.radius = 1e-3;
+    // a pyramid: b sits in the groove between a and c, which rest on the floor; the three
+    // start moving so that the tangential springs are loaded
+    a.x = {-1.0005e-3, 0, 0.9995e-3};
+    c.x = {1.0005e-3, 0, 0.9995e-3};
+    b.x = {0, 0, 0.9995e-3 + 1.7315e-3};
+    a.v = {-0.01, 0.003, 0};
+    b.v = {0.002, -0.004, -0.01};
+    c.omega = {0, 5, 1};
+    sys.addParticle(a);
+    sys.addParticle(b);
+    sys.addParticle(c);
+    PlaneWall w;
+    w.name = "floor";
+    sys.addWall(w);
+    sys.initialise();
+    return sys;
+}
+
+} // namespace
+
+TEST(Migration, extractAndInsertMidContactChangesNothing)
+{
+    System ref = scene(), mig = scene();
+    const long total = 6000;
+    long half = 0;
+    // advance both to a moment with both pair contacts closed (b on a and c; all on the floor)
+    while (half < 1000 || mig.neighbours().touching() < 2)
+    {
+        ref.step();
+        mig.step();
+        ASSERT_LT(++half, total / 2) << "the pyramid never closed";
+    }
+    const ParticleRecord r = mig.extractParticle(std::size_t(mig.indexOf(0)));
+    EXPECT_FALSE(r.ownPairs.empty() && r.heldByPartners.empty());
+    EXPECT_FALSE(r.walls.empty());
+    EXPECT_EQ(mig.particles().size(), 2u);
+    mig.insertParticle(r);
+    ref.run(total - half);
+    mig.run(total - half);
+    for (std::int64_t g = 0; g < 3; ++g)
+    {
+        const auto& P = ref.particles();
+        const auto& Q = mig.particles();
+        const long i = ref.indexOf(g), k = mig.indexOf(g);
+        // the moved particle is stored last, so forces are summed in another order: round-off
+        // differences only (measured 1e-14 relative, bound 1e-10); losing the history instead
+        // changes the velocity by about 10 % (next test)
+        EXPECT_NEAR(P.x[i].x, Q.x[k].x, 1e-10 * 1e-3) << "gid " << g;
+        EXPECT_NEAR(P.x[i].z, Q.x[k].z, 1e-10 * 1e-3) << "gid " << g;
+        EXPECT_NEAR(P.v[i].x, Q.v[k].x, 1e-10 * (std::abs(P.v[i].x) + 1e-3)) << "gid " << g;
+        EXPECT_NEAR(P.omega[i].y, Q.omega[k].y, 1e-10 * (std::abs(P.omega[i].y) + 1)) << "gid " << g;
+    }
+}
+
+// Without the history the trajectory would differ: the test above can fail.
+TEST(Migration, losingTheHistoryIsVisible)
+{
+    System ref = scene(), mig = scene();
+    long half = 0;
+    while (half < 1000 || mig.neighbours().touching() < 2)
+    {
+        ref.step();
+        mig.step();
+        ASSERT_LT(++half, 3000) << "the pyramid never closed";
+    }
+    ParticleRecord r = mig.extractParticle(std::size_t(mig.indexOf(0)));
+    r.ownPairs.clear();
+    r.heldByPartners.clear();
+    r.walls.clear();
+    mig.insertParticle(r);
+    ref.run(2000);
+    mig.run(2000);
+    const long i = ref.indexOf(0), k = mig.indexOf(0);
+    EXPECT_GT(std::abs(ref.particles().v[i].x - mig.particles().v[k].x),
+              1e-3 * std::abs(ref.particles().v[i].x));
+}
