@@ -22,7 +22,7 @@ thermalDEM_add_case_test(pimpleEquivalence.parallel PROCS 2
     COMMAND ${cases}/pimpleEquivalence.sh parallel ${work}/pimpleEquivalence.parallel)
 
 # runCase.sh copies tests/cases/<case>, meshes it, runs thermalDEMFoam and the case's check.py
-foreach(case settlingParticle ergunBed heatingBed)
+foreach(case settlingParticle ergunBed heatingBed fillAndSettle)
     thermalDEM_add_case_test(${case} COMMAND ${cases}/runCase.sh ${case} ${work}/${case})
 endforeach()
 

@@ -8,7 +8,9 @@
 #include "labelIOField.H"
 #include "OFstream.H"
 
+#include <array>
 #include <fstream>
+#include <map>
 
 #include "common/error.hpp"
 #include "exchange/particleForces.hpp"
@@ -441,6 +443,15 @@ void Foam::thermalDEMCloud::addParticles()
         }
         Info<< "thermalDEM: restarting " << x.size() << " particles from " << cloudDir << nl;
     }
+    else if (pd.found("fill"))
+    {
+        x = fillRegion(pd.subDict("fill"), 0.5*pd.get<scalar>("d"));
+        v.setSize(x.size(), Zero);
+        omega.setSize(x.size(), Zero);
+        d.setSize(x.size(), pd.get<scalar>("d"));
+        T.setSize(x.size(), pd.get<scalar>("T"));
+        id = identity(x.size());
+    }
     else
     {
         const word file = pd.get<word>("positionsFile");
@@ -468,6 +479,71 @@ void Foam::thermalDEMCloud::addParticles()
         pi.material = material;
         sys_->addParticle(pi);
     }
+}
+
+
+Foam::vectorField Foam::thermalDEMCloud::fillRegion(const dictionary& fd, scalar r) const
+{
+    // Random sequential addition: uniform random centres in the box, kept when they overlap
+    // no particle placed before and lie in the mesh. Deterministic for a given seed (its own
+    // 64-bit generator, not the library's distributions, so every machine gets the same bed).
+    const vector lo = fd.get<vector>("min") + vector::uniform(r);
+    const vector hi = fd.get<vector>("max") - vector::uniform(r);
+    const label n = fd.get<label>("number");
+    std::uint64_t state = fd.getOrDefault<label>("seed", 1);
+    auto uniform = [&state]()
+    {
+        state = state*6364136223846793005ULL + 1442695040888963407ULL;     // Knuth's MMIX LCG
+        return double(state >> 11)*0x1.0p-53;
+    };
+    const scalar cell = 2*r;
+    auto key = [&](const vector& p)
+    {
+        return std::array<long, 3>
+        {
+            long(std::floor(p.x()/cell)), long(std::floor(p.y()/cell)), long(std::floor(p.z()/cell))
+        };
+    };
+    std::map<std::array<long, 3>, std::vector<label>> grid;
+    DynamicList<point> placed(n);
+    const label maxTries = 1000*n;
+    label tries = 0;
+    while (placed.size() < n && tries++ < maxTries)
+    {
+        const point p
+        (
+            lo.x() + (hi.x() - lo.x())*uniform(),
+            lo.y() + (hi.y() - lo.y())*uniform(),
+            lo.z() + (hi.z() - lo.z())*uniform()
+        );
+        const auto k = key(p);
+        bool free = true;
+        for (long a = -1; a <= 1 && free; ++a)
+        for (long b = -1; b <= 1 && free; ++b)
+        for (long c = -1; c <= 1 && free; ++c)
+        {
+            auto it = grid.find({k[0] + a, k[1] + b, k[2] + c});
+            if (it == grid.end()) continue;
+            for (label j : it->second)
+            {
+                if (magSqr(placed[j] - p) < sqr(2*r)) { free = false; break; }
+            }
+        }
+        if (!free || search_->findCell(p, -1) < 0) continue;
+        grid[k].push_back(placed.size());
+        placed.append(p);
+    }
+    if (placed.size() < n)
+    {
+        FatalIOErrorInFunction(fd)
+            << "could place only " << placed.size() << " of number " << n
+            << " particles of d " << 2*r << " without overlap in the box min "
+            << fd.get<vector>("min") << " max " << fd.get<vector>("max") << nl
+            << "    Random filling jams near a solid fraction of 0.3: use a larger box"
+            << " and let the particles settle" << nl << exit(FatalIOError);
+    }
+    Info<< "thermalDEM: filled " << n << " particles at random into the box" << nl;
+    return vectorField(std::move(placed));
 }
 
 

@@ -134,6 +134,7 @@ private:
     void buildSystem();
     void addWalls();
     void addParticles();
+    vectorField fillRegion(const dictionary& fillDict, scalar radius) const;
     [[noreturn]] void fail(const std::string& msg) const;
     void checkSubSteps(scalar dt);
     word writeBeforeStop() const;
