@@ -18,6 +18,8 @@ set(cases ${CMAKE_CURRENT_SOURCE_DIR})
 set(work ${CMAKE_CURRENT_BINARY_DIR})
 thermalDEM_add_case_test(pimpleEquivalence.serial
     COMMAND ${cases}/pimpleEquivalence.sh serial ${work}/pimpleEquivalence.serial)
+thermalDEM_add_case_test(pimpleEquivalence.kEpsilon
+    COMMAND ${cases}/pimpleEquivalence.sh kEpsilon ${work}/pimpleEquivalence.kEpsilon)
 thermalDEM_add_case_test(pimpleEquivalence.parallel PROCS 2
     COMMAND ${cases}/pimpleEquivalence.sh parallel ${work}/pimpleEquivalence.parallel)
 

@@ -3,7 +3,9 @@
 # solve exactly what pimpleFoam solves. Runs the cavity case with both, serial or decomposed
 # on 2 ranks, and requires every linear-solver line (initial and final residuals to 17 digits,
 # iteration counts) and every continuity-error line to be identical.
-#   pimpleEquivalence.sh serial|parallel <workdir>
+# kEpsilon: the same, serial, with the k-epsilon model (cavityKEpsilon overlay): the
+# phase-averaged turbulence of thermalDEMFoam must reduce to pimpleFoam's at alpha = 1.
+#   pimpleEquivalence.sh serial|parallel|kEpsilon <workdir>
 set -euo pipefail
 mode=$1; work=$2
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -12,6 +14,7 @@ rm -rf "$work"; mkdir -p "$work"
 run() {  # run <solver> <dir>
     local solver=$1 dir=$2
     cp -r "$here/../../tutorials/cavity" "$dir"; rm -f "$dir/Allrun" "$dir/README.md"
+    [ "$mode" = kEpsilon ] && cp -r "$here/cavityKEpsilon/0" "$here/cavityKEpsilon/constant" "$dir/"
     (cd "$dir" && blockMesh > log.blockMesh 2>&1
      if [ "$mode" = parallel ]; then
          decomposePar > log.decomposePar 2>&1
