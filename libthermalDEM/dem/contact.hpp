@@ -8,8 +8,8 @@
 //             if |F_t| > mu F_n: F_t = mu F_n F_t/|F_t| and xi = -F_t/S_t (gross sliding).
 // Rolling:    EPSD (Ai, Chen, Rotter & Ooi 2011, Powder Technol. 206:269): k_r = 2.25 S_n mu_r^2 R*^2,
 //             M_k += -k_r omega_r dt (kept in the tangent plane), |M_k| <= mu_r R* F_n;
-//             damping -eta_r 2 sqrt(I_r k_r) omega_r while the spring is not fully mobilised;
-//             the total rolling torque is capped at mu_r R* F_n.
+//             damping -eta_r 2 sqrt(I_r k_r) omega_r while the spring is not fully mobilised
+//             (model A of Ai et al.; the dashpot is not capped, as published).
 // Validity: as hertz.hpp; sliding friction of Coulomb type; rolling resistance of EPSD type.
 // Units SI. n points from the partner to particle i; forces/torques returned act on i.
 #pragma once
@@ -147,12 +147,7 @@ hertzMindlinT(const ContactGeometry& g, const KernelCoefficients& c, Vec3& shear
             dampPower += cr * norm2(wr);
         }
         if (Advance) roll = mk;
-        // the total resistance cannot exceed the fully mobilised torque (else the dashpot of a
-        // freshly made contact with a fast spin would stop it in a few steps)
-        Vec3 mt = mk + md;
-        const double mt2 = norm2(mt);
-        if (mt2 > mmax * mmax) mt *= mmax / std::sqrt(mt2);
-        r.mroll = mt;
+        r.mroll = mk + md;
     }
 
     r.force = fn * n + ft;

@@ -41,12 +41,16 @@ TEST(Rolling, decelerationOfARollingSphere)
 {
     const double muR = 0.05;
     System sys = roller(muR, true);
+    // The freshly made contact spins at 50 rad/s while its rolling spring builds up (~20
+    // steps): the EPSD dashpot takes an impulse then. The steady deceleration is measured
+    // after that, between 4 and 20 ms (the sphere stops after ~0.14 s).
+    sys.run(2000);
     const double v0 = sys.particles().v[0].x;
-    sys.run(10000);                      // 0.02 s: still rolling (stops after ~0.14 s)
-    const double a = (sys.particles().v[0].x - v0) / 0.02;
+    sys.run(8000);
+    const double a = (sys.particles().v[0].x - v0) / 0.016;
     // rolling without slip: (m + I/R^2) dv/dt = -mu_r R* F_n / R, F_n = m g, R* = R
-    // -> dv/dt = -(5/7) mu_r g. 1e-3: the torque is mobilised within ~20 steps of 1e4 and
-    // the contact sits at its static overlap (measured agreement 1e-5)
+    // -> dv/dt = -(5/7) mu_r g. 1e-3: the spring is fully mobilised, the contact sits at its
+    // static overlap (measured agreement 1e-5)
     EXPECT_NEAR(a / (-5.0 / 7.0 * muR * 9.81), 1, 1e-3);
 }
 
