@@ -41,3 +41,9 @@ endforeach()
 
 # restart (startFrom latestTime) equals the uninterrupted run bit for bit
 thermalDEM_add_case_test(restart COMMAND ${cases}/restart.sh ${work}/restart)
+
+# verification tutorials, run in a scratch copy
+foreach(tutorial singleParticleHeating packedBedSchumann)
+    thermalDEM_add_case_test(tutorial.${tutorial}
+        COMMAND ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}/Allrun ${work}/tutorial.${tutorial})
+endforeach()

@@ -1,0 +1,105 @@
+#!/usr/bin/env python3
+"""A packed bed heated by a hot-water front against Schumann's (1929) analytic solution.
+
+Bed: 6400 held aluminium spheres (d = 1.5 mm) on a simple-cubic lattice, fluid fraction
+eps = 1 - pi/6, 25 C; water at 80 C enters at U = 1 cm/s (superficial). Schumann's model is
+what the solver solves here: plug flow, convection between fluid and particles with one h,
+no conduction along the bed in either phase (the particles are held and do not touch the
+fluid's neighbours; water's own conduction spreads the front by sqrt(2 kappa t/(rho c)) =
+1.5 mm in 8 s, one cell). With xi = h a z/(rho c U), eta = h a (t - eps z/U)/((1-eps) rho_s c_s),
+a = 6 (1-eps)/d, h from Gunn (computed here):
+    theta_f = 1 - int_0^xi exp(-(s + eta)) I0(2 sqrt(s eta)) ds
+    theta_s = theta_f - exp(-(xi + eta)) I0(2 sqrt(xi eta))
+(Klinkenberg 1948's form; the script checks that it satisfies the two equations).
+Tolerance: 0.06 on the normalised temperatures, largest difference over the bed at 4 s and
+8 s. Reason: the TVD convection scheme (limitedLinear) smears a front over two to three
+1.5 mm cells, and the front's own width is about 10 mm; the coupling step dt = 2 ms is
+dt/tau_p = 0.02 of the particles' time constant, an error of 1 % in the exchange.
+"""
+import math
+import os
+import sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, '..', '..', 'tests', 'cases', 'python'))
+import foamio
+
+
+def i0e(x):
+    """exp(-x) I0(x), x >= 0: power series below 40, asymptotic expansion above."""
+    if x < 40:
+        term, total, k = 1.0, 1.0, 0
+        q = x * x / 4
+        while term > 1e-17 * total:
+            k += 1
+            term *= q / (k * k)
+            total += term
+        return total * math.exp(-x)
+    s, term = 1.0, 1.0
+    for k in range(1, 8):
+        term *= (2 * k - 1) ** 2 / (8.0 * x * k)
+        s += term
+    return s / math.sqrt(2 * math.pi * x)
+
+
+def kernel(s, eta):
+    """exp(-(s + eta)) I0(2 sqrt(s eta)), without overflow."""
+    r = 2 * math.sqrt(s * eta)
+    return math.exp(-(math.sqrt(s) - math.sqrt(eta)) ** 2) * i0e(r)
+
+
+def theta_f(xi, eta, n=2000):
+    if eta <= 0:
+        return 0.0 if xi > 0 else 1.0
+    h = xi / n
+    acc = kernel(0, eta) + kernel(xi, eta)
+    for k in range(1, n):
+        acc += (4 if k % 2 else 2) * kernel(k * h, eta)
+    return 1 - acc * h / 3
+
+
+def theta_s(xi, eta):
+    if eta <= 0:
+        return 0.0
+    return theta_f(xi, eta) - kernel(xi, eta)
+
+
+# the two equations: d theta_f/d xi = theta_s - theta_f, d theta_s/d eta = theta_f - theta_s
+x0, e0, dl = 3.0, 4.0, 1e-4
+r1 = (theta_f(x0 + dl, e0) - theta_f(x0 - dl, e0)) / (2 * dl) - (theta_s(x0, e0) - theta_f(x0, e0))
+r2 = (theta_s(x0, e0 + dl) - theta_s(x0, e0 - dl)) / (2 * dl) - (theta_f(x0, e0) - theta_s(x0, e0))
+assert abs(r1) < 1e-5 and abs(r2) < 1e-5, 'analytic solution does not satisfy its equations'
+
+case = sys.argv[1] if len(sys.argv) > 1 else here
+d, rho_s, c_s = 1.5e-3, 2700.0, 900.0
+rho, nu, cp, lam = 1000.0, 1e-6, 4200.0, 0.6
+U, eps = 0.01, 1 - math.pi / 6
+Re, Pr = d * U / nu, rho * nu * cp / lam
+c = Pr ** (1.0 / 3)
+Nu = (7 - 10 * eps + 5 * eps ** 2) * (1 + 0.7 * Re ** 0.2 * c) + (1.33 - 2.4 * eps + 1.2 * eps ** 2) * Re ** 0.7 * c
+h = Nu * lam / d
+a = 6 * (1 - eps) / d
+T0, Tin = 298.15, 353.15
+dz, layers = 1.5e-3, 100
+print('Gunn: Re %.1f, Nu %.2f, h %.0f W/m2K; h a %.3g W/m3K; front speed %.2f mm/s'
+      % (Re, Nu, h, h * a, 1e3 * rho * cp * U / ((1 - eps) * rho_s * c_s + eps * rho * cp)))
+ok = True
+for t in ('4', '8'):
+    T = foamio.read_internal_field(os.path.join(case, t, 'T'))
+    Tp = foamio.read_list(os.path.join(case, t, 'lagrangian', 'thermalDEMCloud', 'T'))
+    ids = foamio.read_list(os.path.join(case, t, 'lagrangian', 'thermalDEMCloud', 'id'))
+    layer_T = [0.0] * layers
+    for i, Ti in zip(ids, Tp):
+        layer_T[int(i) // 64] += Ti / 64
+    ef = es = 0.0
+    for k in range(layers):
+        z = (k + 0.5) * dz
+        xi = h * a * z / (rho * cp * U)
+        eta = h * a * (float(t) - eps * z / U) / ((1 - eps) * rho_s * c_s)
+        ef = max(ef, abs((T[k] - T0) / (Tin - T0) - theta_f(xi, eta)))
+        es = max(es, abs((layer_T[k] - T0) / (Tin - T0) - theta_s(xi, eta)))
+    print('t = %s s: largest difference from Schumann, fluid %.3f, particles %.3f (bound 0.06)'
+          % (t, ef, es))
+    ok = ok and ef < 0.06 and es < 0.06
+print('PASS' if ok else 'FAIL')
+sys.exit(0 if ok else 1)
