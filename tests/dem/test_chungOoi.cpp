@@ -145,3 +145,15 @@ TEST(ChungOoi, test7OppositeSpins)
     EXPECT_NEAR(r.v1.y, vtc, 1e-6);
     EXPECT_NEAR(r.v1.x / -0.2, 0.5, 1e-3);     // restitution 0.5 realised (calibrated damping)
 }
+
+// The same calibration holds for a particle pair (m* = m/2, R* = R/2): realised e = input.
+TEST(ChungOoi, realisedRestitutionOfAPair)
+{
+    for (double e : {0.1, 0.3, 0.5, 0.7, 0.9})
+    {
+        const auto r = headOn(material("glass", 4.8e10, 0.2, 2800, e), 0.01, 1.0, 40.34e-6 / 1000);
+        // 1e-3: the tolerance on |e_out - e_in|
+        EXPECT_NEAR(r.v2.x / 1.0, e, 1e-3) << "e = " << e;
+        EXPECT_NEAR(r.v1.x / -1.0, e, 1e-3) << "e = " << e;
+    }
+}
