@@ -43,7 +43,7 @@ endforeach()
 thermalDEM_add_case_test(restart COMMAND ${cases}/restart.sh ${work}/restart)
 
 # verification tutorials, run in a scratch copy
-foreach(tutorial singleParticleHeating packedBedSchumann)
+foreach(tutorial singleParticleHeating packedBedSchumann contactConduction)
     thermalDEM_add_case_test(tutorial.${tutorial}
         COMMAND ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}/Allrun ${work}/tutorial.${tutorial})
 endforeach()

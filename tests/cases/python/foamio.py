@@ -8,36 +8,33 @@ import re
 
 
 def _list_body(text):
-    """The entries of the first OpenFOAM list in text: 'N ( ... )' or 'N{value}'."""
-    m = re.search(r'(?m)^\s*(\d+)\s*\{([^}]*)\}', text)
-    m2 = re.search(r'(?m)^\s*(\d+)\s*\n\s*\(', text)
-    if m and (not m2 or m.start() < m2.start()):
-        return int(m.group(1)), [m.group(2).strip()] * int(m.group(1))
-    n = int(m2.group(1))
-    start = m2.end()
-    items, depth, cur = [], 0, ''
-    for ch in text[start:]:
+    """The entries of the first OpenFOAM list in text: 'N ( ... )' (on one line or many) or
+    'N{value}' (uniform). Entries are the strings inside the list, one per element."""
+    m = re.search(r'(?m)(?:^|\s)(\d+)\s*([({])', text)
+    n = int(m.group(1))
+    if m.group(2) == '{':
+        value = text[m.end():text.index('}', m.end())].strip()
+        return n, [value] * n
+    items, depth, cur = [], 1, ''
+    i = m.end()
+    while depth > 0:
+        ch = text[i]
+        i += 1
         if ch == '(':
             depth += 1
-            if depth == 1:
+            if depth == 2:
                 cur = ''
                 continue
-        if ch == ')':
-            if depth == 0:
-                break
+        elif ch == ')':
             depth -= 1
-            if depth == 0:
+            if depth == 1:
                 items.append(cur.strip())
                 continue
-        if depth >= 1:
-            cur += ch
-        elif ch not in ' \n\t':
-            cur += ch
-            if ch.isspace():
-                pass
-    if not items:  # scalars: whitespace separated inside the outer parentheses
-        inner = text[start:text.index(')', start)]
-        items = inner.split()
+            if depth == 0:
+                break
+        cur += ch
+    if len(items) != n:  # scalars: whitespace separated inside the outer parentheses
+        items = text[m.end():i - 1].split()
     return n, items
 
 
