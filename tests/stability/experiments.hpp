@@ -1,0 +1,418 @@
+// The stability map's experiments: each runs one small scene with libthermalDEM's public API
+// at a given step and says whether the method failed there, and by how much it erred.
+// Shared by the GoogleTest (tests/stability) and the map program (tutorials/stabilityMap).
+//
+//   contact      binary (or particle-wall) elastic impact, e = 1, mu = 0, no gravity; DEM step
+//                against the advisor's dtMechanical = min(0.3 t_Rayleigh, t_c/20)
+//   thermal      one particle, convective conductance hS to a fixed fluid temperature; step
+//                against the advisor's thermalExplicit = m c/(sum H + hS); "explicit" and
+//                "exponential" temperature integrators
+//   drag         one small sphere falling from rest in still air, beta from the Brown-Lawler
+//                law at the current slip every step; step against the advisor's
+//                dragRelaxation = m/beta (beta at the terminal slip); "explicit" = the caller
+//                puts beta (u_f - v) into fExt every step, "exact" = the library's beta/uFluid
+//                hook (exponential update)
+#pragma once
+
+#include "dem/hertz.hpp"
+#include "dem/system.hpp"
+#include "exchange/drag.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace thermalDEM::stability {
+
+// One run at one step.
+struct Sample
+{
+    double dt = 0;          // [s]
+    double ratio = 0;       // dt / predicted limit [-]
+    bool stable = true;     // the run's verdict (see each experiment)
+    bool oscillates = false;// relaxations only: the state crossed its equilibrium
+    double error = 0;       // the experiment's error measure [-]
+    double change = 0;      // contact only: KE after / KE before - 1, signed [-]
+    std::string note;       // why it was classed unstable
+};
+
+inline DEMSettings quiet(double dt)
+{
+    DEMSettings s;
+    s.dt = dt;
+    s.gravity = {0, 0, 0};
+    s.allowUnstableTimeStep = true;     // the map runs past the advisor on purpose
+    s.conduction = false;
+    s.log = [](const std::string&) {};
+    return s;
+}
+
+// ---------------------------------------------------------------------------------- contact
+
+struct ContactCase
+{
+    std::string name = "pair";
+    bool wall = false;          // particle on a plane instead of two particles
+    double E = 1e7, nu = 0.3, rho = 2500, R = 1e-3;
+    double speed = 1.0;         // relative approach speed [m/s]
+    // classification: |KE after / KE before - 1| above this is a failure (issue 3's 1e-3)
+    double energyTolerance = 1e-3;
+};
+
+inline Material elasticMaterial(const ContactCase& c)
+{
+    Material m;
+    m.name = "elastic";
+    m.E = c.E;
+    m.nu = c.nu;
+    m.rho = c.rho;
+    m.e = 1;
+    m.mu = 0;
+    m.lambda = 1;
+    m.cp = 1000;
+    return m;
+}
+
+// Mass of one sphere of the case.
+inline double elasticMass(const ContactCase& c)
+{
+    return c.rho * 4.0 / 3.0 * M_PI * c.R * c.R * c.R;
+}
+
+// The scene, the first touch `phase` (0..1) of a step after the start plus two steps.
+inline System contactScene(const ContactCase& c, double dt, double phase)
+{
+    MaterialTable mats;
+    mats.add(elasticMaterial(c));
+    DEMSettings s = quiet(dt);
+    s.maxImpactSpeed = c.speed;         // the advisor's t_c at the speed of this impact
+    System sys(mats, s);
+    const double gap = (2 + phase) * c.speed * dt;   // closes at the relative speed
+    if (c.wall)
+    {
+        ParticleInit p;
+        p.radius = c.R;
+        p.x = {0, 0, c.R + gap};
+        p.v = {0, 0, -c.speed};
+        sys.addParticle(p);
+        PlaneWall w;
+        w.name = "floor";
+        sys.addWall(w);
+    }
+    else
+    {
+        ParticleInit a, b;
+        a.radius = b.radius = c.R;
+        a.x = {-c.R - 0.5 * gap, 0, 0};
+        b.x = {c.R + 0.5 * gap, 0, 0};
+        a.v = {0.5 * c.speed, 0, 0};
+        b.v = {-0.5 * c.speed, 0, 0};
+        sys.addParticle(a);
+        sys.addParticle(b);
+    }
+    return sys;
+}
+
+// The advisor's report for this impact (dt does not enter the limits).
+inline StabilityReport contactReport(const ContactCase& c)
+{
+    System sys = contactScene(c, 1e-12, 0);
+    sys.initialise();
+    return sys.stability();
+}
+
+// One impact at step dt, first touch at `phase` of a step. Failure: kinetic energy after the
+// impact off by more than c.energyTolerance, the library's energy-gain detection, no contact
+// seen at any step (missed), or the bodies passed through each other (tunnelled).
+inline Sample contactRun(const ContactCase& c, double dt, double phase)
+{
+    Sample r;
+    r.dt = dt;
+    System sys = contactScene(c, dt, phase);
+    sys.initialise();
+    const auto& p = sys.particles();
+    const double ke0 = sys.energy().kinetic;
+    auto overlap = [&]()
+    {
+        if (c.wall) return c.R - p.x[0].z;
+        return 2 * c.R - (p.x[1].x - p.x[0].x);     // signed: > 2R if they passed through
+    };
+    auto separating = [&]()
+    {
+        return c.wall ? p.v[0].z > 0 : p.v[1].x - p.v[0].x > 0;
+    };
+    bool touched = false;
+    // generous budget: a resolved contact takes t_c/dt steps, plus the approach
+    const double tc = hertzContactDuration(c.wall ? elasticMass(c) : 0.5 * elasticMass(c),
+                                           effectiveModulus(c.E, c.nu, c.E, c.nu),
+                                           c.wall ? c.R : 0.5 * c.R, c.speed);
+    const long maxSteps = 10 + long(4 * tc / dt);
+    bool passed = false;
+    for (long k = 0; k < maxSteps; ++k)
+    {
+        sys.step();
+        const double d = overlap();
+        if (!c.wall && d > 2 * c.R) { passed = true; break; }    // centres crossed
+        if (c.wall && p.x[0].z < 0) { passed = true; break; }    // centre through the plane
+        if (d > 0) touched = true;
+        else if (touched && separating()) break;
+    }
+    const double ke1 = sys.energy().kinetic;
+    r.change = ke1 / ke0 - 1;
+    r.error = std::abs(r.change);
+    if (!std::isfinite(r.error)) r.error = std::numeric_limits<double>::infinity();
+    if (passed) { r.stable = false; r.note = "tunnelled"; }
+    else if (!touched) { r.stable = false; r.note = "missed"; }
+    else if (!(overlap() < 0 && separating())) { r.stable = false; r.note = "not released"; }
+    else if (sys.diagnostics().energyGainContacts > 0) { r.stable = false; r.note = "energy gain detected"; }
+    if (r.error > c.energyTolerance)
+    {
+        if (r.stable) r.note = "energy error";
+        r.stable = false;
+    }
+    if (passed) r.error = 1;        // the contact did nothing: a full error
+    return r;
+}
+
+// The worst of `phases` first-touch phases at one step: a step is stable only if every phase is.
+inline Sample contactWorst(const ContactCase& c, double dt, int phases = 8)
+{
+    Sample worst;
+    worst.dt = dt;
+    for (int k = 0; k < phases; ++k)
+    {
+        const Sample s = contactRun(c, dt, (k + 0.5) / phases);
+        if (!(s.error <= worst.error)) { worst.error = s.error; worst.change = s.change; }
+        if (!s.stable && worst.stable) { worst.stable = false; worst.note = s.note; }
+    }
+    return worst;
+}
+
+// ---------------------------------------------------------------------------------- thermal
+
+struct ThermalCase
+{
+    double R = 1e-3, rho = 2500, cp = 840;     // a 2 mm glass bead
+    double tau = 1e-3;                         // m c/(hS) set through hS [s]
+    double T0 = 300, TFluid = 400;             // [K]
+};
+
+inline System thermalScene(const ThermalCase& c, double dt, const std::string& integrator)
+{
+    MaterialTable mats;
+    Material m;
+    m.name = "glass";
+    m.E = 6.3e10;
+    m.nu = 0.25;
+    m.rho = c.rho;
+    m.lambda = 1;
+    m.cp = c.cp;
+    mats.add(m);
+    DEMSettings s = quiet(dt);
+    s.temperatureIntegrator = integrator;
+    System sys(mats, s);
+    ParticleInit p;
+    p.radius = c.R;
+    p.T = c.T0;
+    sys.addParticle(p);
+    auto& q = sys.particles();
+    q.hS[0] = q.mass[0] * c.cp / c.tau;
+    q.TFluid[0] = c.TFluid;
+    return sys;
+}
+
+// The advisor's thermalExplicit for the scene (does not depend on dt).
+inline double thermalLimit(const ThermalCase& c)
+{
+    System sys = thermalScene(c, 1e-12, "explicit");
+    sys.initialise();
+    return sys.stability().thermalExplicit;
+}
+
+// Run at dt = ratio * limit for max(40 steps, 10 relaxation times). stable: |T - T_f| after
+// the run below its start value (the update decays); oscillates: T crossed T_f (beyond
+// round-off); error: max over steps of |T - T_exact| / |T0 - T_f|.
+inline Sample thermalRun(const ThermalCase& c, double ratio, const std::string& integrator)
+{
+    const double limit = thermalLimit(c);
+    Sample r;
+    r.ratio = ratio;
+    r.dt = ratio * limit;
+    System sys = thermalScene(c, r.dt, integrator);
+    sys.initialise();
+    const auto& p = sys.particles();
+    const double tau = p.mass[0] * c.cp / p.hS[0];
+    const double d0 = c.T0 - c.TFluid;
+    const long n = std::max(40L, long(std::ceil(10 * tau / r.dt)));
+    for (long k = 1; k <= n; ++k)
+    {
+        sys.step();
+        const double d = p.T[0] - c.TFluid;
+        if (!std::isfinite(d)) { r.error = std::numeric_limits<double>::infinity(); break; }
+        const double exact = d0 * std::exp(-k * r.dt / tau);
+        r.error = std::max(r.error, std::abs(d - exact) / std::abs(d0));
+        if (d * d0 < -1e-12 * d0 * d0) r.oscillates = true;
+    }
+    const double dn = p.T[0] - c.TFluid;
+    r.stable = std::isfinite(dn) && std::abs(dn) < std::abs(d0);
+    if (!r.stable) r.note = "grows";
+    else if (r.oscillates) r.note = "overshoots T_f";
+    return r;
+}
+
+// ------------------------------------------------------------------------------------- drag
+
+struct DragCase
+{
+    double d = 100e-6, rho = 2500;          // glass sphere [m], [kg/m3]
+    double rhoF = 1.2, nuF = 1.5e-5;        // air at 20 C [kg/m3], [m2/s]
+    double g = 9.81;                        // [m/s2]; buoyancy (rho_f/rho = 5e-4) left out
+};
+
+inline double dragBeta(const DragCase& c, double slip)
+{
+    return exchange::BrownLawler({c.d, 1.0, slip, c.rhoF, c.nuF});
+}
+
+inline double dragMass(const DragCase& c)
+{
+    return c.rho * M_PI / 6 * c.d * c.d * c.d;
+}
+
+// Terminal speed: m g = beta(v) v, by fixed-point iteration (beta grows slowly with v).
+inline double terminalSpeed(const DragCase& c)
+{
+    const double m = dragMass(c);
+    double v = m * c.g / dragBeta(c, 0);
+    for (int k = 0; k < 200; ++k) v = m * c.g / dragBeta(c, v);
+    return v;
+}
+
+inline System dragScene(const DragCase& c, double dt)
+{
+    MaterialTable mats;
+    Material m;
+    m.name = "glass";
+    m.E = 6.3e10;
+    m.nu = 0.25;
+    m.rho = c.rho;
+    m.lambda = 1;
+    m.cp = 840;
+    mats.add(m);
+    DEMSettings s = quiet(dt);
+    s.gravity = {0, 0, -c.g};
+    System sys(mats, s);
+    ParticleInit p;
+    p.radius = 0.5 * c.d;
+    sys.addParticle(p);
+    return sys;
+}
+
+// The advisor's dragRelaxation m/beta with beta at the terminal slip (its smallest value in
+// the run: beta grows with the slip).
+inline double dragLimit(const DragCase& c)
+{
+    System sys = dragScene(c, 1e-12);
+    auto& p = sys.particles();
+    const double vt = terminalSpeed(c);
+    p.v[0] = {0, 0, -vt};
+    p.beta[0] = dragBeta(c, vt);
+    sys.initialise();
+    return sys.stability().dragRelaxation;
+}
+
+// Reference: dv/dt = -g + beta(|v|)/m (0 - v), RK4 with steps of at most tau/400.
+inline double dragReference(const DragCase& c, double v, double t)
+{
+    const double m = dragMass(c);
+    auto a = [&](double u) { return -c.g - dragBeta(c, std::abs(u)) / m * u; };
+    const double h0 = m / dragBeta(c, terminalSpeed(c)) / 400;
+    const long n = std::max(1L, long(std::ceil(t / h0)));
+    const double h = t / n;
+    for (long k = 0; k < n; ++k)
+    {
+        const double k1 = a(v), k2 = a(v + 0.5 * h * k1), k3 = a(v + 0.5 * h * k2),
+                     k4 = a(v + h * k3);
+        v += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    return v;
+}
+
+// Fall from rest for max(60 steps, 15 relaxation times) at dt = ratio * limit; beta from the
+// law at the current slip before every step. method "explicit": fExt = beta (0 - v), "exact":
+// the beta/uFluid hook. stable: |v - v_t| at the end below v_t (its start value); oscillates:
+// |v| passed v_t; error: max over steps of |v - v_reference| / v_t.
+inline Sample dragRun(const DragCase& c, double ratio, const std::string& method,
+                      bool withError = true)
+{
+    const double limit = dragLimit(c), vt = terminalSpeed(c);
+    Sample r;
+    r.ratio = ratio;
+    r.dt = ratio * limit;
+    System sys = dragScene(c, r.dt);
+    auto& p = sys.particles();
+    const bool explicitDrag = method == "explicit";
+    auto setDrag = [&]()
+    {
+        const double slip = std::abs(p.v[0].z);
+        const double beta = dragBeta(c, slip);
+        if (explicitDrag) p.fExt[0] = {0, 0, -beta * p.v[0].z};
+        else { p.beta[0] = beta; p.uFluid[0] = {0, 0, 0}; }
+    };
+    setDrag();
+    sys.initialise();
+    const long n = std::max(60L, long(std::ceil(15 * limit / r.dt)));
+    double vRef = 0;
+    bool blown = false;
+    for (long k = 1; k <= n; ++k)
+    {
+        setDrag();
+        sys.step();
+        const double v = p.v[0].z;
+        if (!std::isfinite(v) || std::abs(v) > 1e3 * vt) { blown = true; break; }
+        if (withError)
+        {
+            vRef = dragReference(c, vRef, r.dt);
+            r.error = std::max(r.error, std::abs(v - vRef) / vt);
+        }
+        if (-v > vt * (1 + 1e-9)) r.oscillates = true;
+    }
+    const double dev = std::abs(p.v[0].z + vt);
+    r.stable = !blown && dev < vt;
+    if (blown) r.error = std::numeric_limits<double>::infinity();
+    if (!r.stable) r.note = blown ? "diverged" : "grows";
+    else if (r.oscillates) r.note = "overshoots v_t";
+    return r;
+}
+
+// ---------------------------------------------------------------------------------- search
+
+// Smallest ratio on a log grid [lo, hi] (pointsPerOctave) at which fails(ratio) holds, refined by
+// bisection (in log ratio, to relative tol) between it and the grid point before; the first
+// grid point must not fail. Returns +inf if nothing in [lo, hi] fails.
+inline double failureRatio(const std::function<bool(double)>& fails, double lo, double hi,
+                           int pointsPerOctave = 8, double tol = 1e-3)
+{
+    const double q = std::pow(2.0, 1.0 / pointsPerOctave);
+    double a = lo;
+    if (fails(a)) return lo;            // caller's bracket was wrong: report the lower end
+    for (double b = lo * q; b <= hi * (1 + 1e-12); b *= q)
+    {
+        if (fails(b))
+        {
+            while (b / a > 1 + tol)
+            {
+                const double m = std::sqrt(a * b);
+                (fails(m) ? b : a) = m;
+            }
+            return std::sqrt(a * b);
+        }
+        a = b;
+    }
+    return std::numeric_limits<double>::infinity();
+}
+
+} // namespace thermalDEM::stability

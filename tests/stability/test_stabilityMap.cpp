@@ -1,0 +1,166 @@
+// The stability map's test (issue 6, "The stability map"; issue 3, "Stability"): for each
+// method that can fail, the step at which it is observed to fail lies within a factor 2 of the
+// limit the library's stability advisor predicts, and the stable method stays stable far beyond.
+//
+// Why a factor 2 and not closer: the advisor's limits are time scales (t_c/20, m c/(H + hS),
+// m/beta), not exact stability boundaries, and the failure criterion of an impact (an energy
+// error of 1e-3) is a choice; the issue asks that the prediction be right to within a factor 2
+// in either direction, i.e. 0.5 <= observed / predicted <= 2. Where the boundary is known
+// exactly (forward Euler, thermal) the test asserts the exact value instead, to the bisection's
+// tolerance.
+//
+// Failure is found by scanning dt/limit on a grid of 2^(1/8) from below and bisecting (to a
+// relative 1e-3) between the last stable grid point and the first failing one: the first
+// failure seen from small steps up (an impact's energy error is not monotone in dt).
+#include "experiments.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace thermalDEM;
+using namespace thermalDEM::stability;
+
+namespace {
+
+// The bisection's relative tolerance in failureRatio, and a margin for it on exact values.
+const double bisectTol = 1e-3;
+const double exactTol = 2 * bisectTol;
+
+double contactFailure(const ContactCase& c)
+{
+    const double lim = contactReport(c).dtMechanical;
+    return failureRatio([&](double q) { return !contactWorst(c, q * lim).stable; }, 0.25, 64, 8,
+                        bisectTol);
+}
+
+void expectWithinFactor2(double observed, const char* what)
+{
+    EXPECT_GE(observed, 0.5) << what << ": observed failure / predicted limit = " << observed;
+    EXPECT_LE(observed, 2.0) << what << ": observed failure / predicted limit = " << observed;
+}
+
+} // namespace
+
+// Binary elastic impact at 1 m/s of two soft 2 mm spheres: the advisor's binding limit is the
+// Hertz contact time / 20; failure = kinetic energy after the impact off by > 1e-3 (issue 3's
+// tolerance), worst over 8 phases of the first touch within a step.
+TEST(StabilityMap, contactPairFailsNearTheMechanicalLimit)
+{
+    ContactCase c;
+    const StabilityReport r = contactReport(c);
+    ASSERT_NE(r.limiting.find("Hertz"), std::string::npos) << r.limiting;
+    const double f = contactFailure(c);
+    RecordProperty("failureRatio", std::to_string(f));
+    expectWithinFactor2(f, "pair impact");
+    // half the limit: every phase conserves energy to 1e-3
+    EXPECT_TRUE(contactWorst(c, 0.5 * r.dtMechanical).stable);
+    // at 4x the error is an order of magnitude over the tolerance: the failure is real
+    EXPECT_GT(contactWorst(c, 4 * r.dtMechanical).error, 10 * c.energyTolerance);
+}
+
+// The same on a plane wall of the same material (contact time from m* = m, R* = R).
+TEST(StabilityMap, contactWallFailsNearTheMechanicalLimit)
+{
+    ContactCase c;
+    c.name = "wall";
+    c.wall = true;
+    const StabilityReport r = contactReport(c);
+    ASSERT_NE(r.limiting.find("Hertz"), std::string::npos) << r.limiting;
+    const double f = contactFailure(c);
+    RecordProperty("failureRatio", std::to_string(f));
+    expectWithinFactor2(f, "wall impact");
+    EXPECT_TRUE(contactWorst(c, 0.5 * r.dtMechanical).stable);
+    EXPECT_GT(contactWorst(c, 4 * r.dtMechanical).error, 10 * c.energyTolerance);
+}
+
+// A slow impact (1 mm/s) where 0.3 t_Rayleigh binds instead of t_c/20: still within a factor
+// 2 at this speed (the Rayleigh limit does not describe a binary impact, whose error scales
+// with dt/t_c; at slower impacts it becomes more conservative, see the tutorial's README).
+TEST(StabilityMap, contactRayleighBoundFailsWithinFactor2)
+{
+    ContactCase c;
+    c.name = "slow pair";
+    c.speed = 1e-3;
+    const StabilityReport r = contactReport(c);
+    ASSERT_NE(r.limiting.find("Rayleigh"), std::string::npos) << r.limiting;
+    const double f = contactFailure(c);
+    RecordProperty("failureRatio", std::to_string(f));
+    expectWithinFactor2(f, "slow pair impact (Rayleigh-bound)");
+}
+
+// Explicit temperature update (seed eq. 14) of one particle convecting to a fixed fluid
+// temperature: T - T_f is multiplied by (1 - dt/tau) per step, tau = m c/(hS). It overshoots
+// T_f from dt = tau (the advisor's thermalExplicit) and grows from dt = 2 tau: both exact
+// values, asserted to the bisection's tolerance; the growth limit is the factor-2 bound itself.
+TEST(StabilityMap, explicitTemperatureFailsAtTwiceTheThermalLimit)
+{
+    ThermalCase c;
+    const double lim = thermalLimit(c);
+    // the advisor's number is m c/(hS) of the scene (round-off only)
+    EXPECT_NEAR(lim / c.tau, 1, 1e-12);
+    const double grows = failureRatio(
+        [&](double q) { return !thermalRun(c, q, "explicit").stable; }, 0.1, 64, 8, bisectTol);
+    const double overshoots = failureRatio(
+        [&](double q) { return thermalRun(c, q, "explicit").oscillates; }, 0.1, 64, 8, bisectTol);
+    RecordProperty("growthRatio", std::to_string(grows));
+    RecordProperty("overshootRatio", std::to_string(overshoots));
+    EXPECT_NEAR(grows, 2.0, 2.0 * exactTol);
+    EXPECT_NEAR(overshoots, 1.0, exactTol);
+    EXPECT_LE(grows, 2.0 * (1 + exactTol)) << "outside the factor 2 beyond the bisection";
+    EXPECT_GE(overshoots, 0.5);
+}
+
+// The exponential integrator is the exact solution of the linear relaxation: at 10x, 100x and
+// 1000x the explicit limit it neither grows nor overshoots, and matches the exact curve to
+// round-off (1e-12 of the initial difference).
+TEST(StabilityMap, exponentialTemperatureStableFarBeyond)
+{
+    ThermalCase c;
+    for (double q : {10.0, 100.0, 1000.0})
+    {
+        const Sample s = thermalRun(c, q, "exponential");
+        EXPECT_TRUE(s.stable) << "dt/limit = " << q;
+        EXPECT_FALSE(s.oscillates) << "dt/limit = " << q;
+        EXPECT_LT(s.error, 1e-12) << "dt/limit = " << q;
+    }
+}
+
+// 100 um glass falling in air (Re_p 3.7 at the terminal speed 0.554 m/s), Brown-Lawler beta at
+// the current slip. Drag put into fExt from the current velocity every step: velocity Verlet
+// then sees a force lagging half a step, and the fall to the terminal speed grows instead of
+// settling beyond ~1.8 m/beta (the linear analysis gives 2 m/beta for a constant beta; beta
+// growing with the slip makes the drag stiffer than m/beta says).
+TEST(StabilityMap, explicitDragFailsNearTheRelaxationTime)
+{
+    DragCase c;
+    const double lim = dragLimit(c);
+    EXPECT_NEAR(lim / (dragMass(c) / dragBeta(c, terminalSpeed(c))), 1, 1e-12);
+    const double f = failureRatio(
+        [&](double q) { return !dragRun(c, q, "explicit", false).stable; }, 0.1, 64, 8, bisectTol);
+    RecordProperty("failureRatio", std::to_string(f));
+    expectWithinFactor2(f, "explicit drag");
+}
+
+// The library's beta/uFluid hook (exponential update, beta frozen over a step) stays stable at
+// 10x, 100x and 1000x m/beta: the speed settles on the terminal speed to 1e-9 (the lagged beta
+// is a contraction, slope ~0.2 per step, so 60 steps converge to round-off).
+TEST(StabilityMap, exactDragStableFarBeyond)
+{
+    DragCase c;
+    const double vt = terminalSpeed(c);
+    for (double q : {10.0, 100.0, 1000.0})
+    {
+        const Sample s = dragRun(c, q, "exact", false);
+        EXPECT_TRUE(s.stable) << "dt/limit = " << q;
+    }
+    // the final speed itself, at 100x
+    const double dt = 100 * dragLimit(c);
+    System sys = dragScene(c, dt);
+    auto& p = sys.particles();
+    sys.initialise();
+    for (int k = 0; k < 60; ++k)
+    {
+        p.beta[0] = dragBeta(c, std::abs(p.v[0].z));
+        sys.step();
+    }
+    EXPECT_NEAR(-p.v[0].z / vt, 1, 1e-9);
+}
