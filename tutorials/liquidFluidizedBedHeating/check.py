@@ -7,9 +7,11 @@ Allrun on the full run). Exit status 1 if a check fails. Every bound and its rea
               stops the solver, so any other count is a lost particle. Exact.
   energy      bed.dat's relative residual of the heat balance (heat in through the inlet and
               outlet = change of fluid + particle heat) stays below ENERGY_TOL at every
-              coupling step. The particle-fluid exchange is exact to round-off; what is left
-              is the fluid's continuity error (ddt(alpha) + div(alphaPhi), set by the pressure
-              solver's tolerance 1e-8) times the temperature spread: ~1e-6 relative.
+              coupling step. The scheme conserves heat by construction: the particles gain
+              exactly what the fluid's implicit sink takes, and bed.dat's boundary fluxes use
+              the same alphaPhi and T as the energy equation. What is left is round-off and
+              the T solver's tolerance (1e-12): measured 1e-9 at the first step (small
+              totals) and 2e-12 after 1.5 s; the bound 1e-8 keeps a factor 10 on the worst.
   monitor T   the fluid temperature on a plane above the settled bed (area average,
               postProcessing/monitorT) rises towards the inlet's 100 C without falling back by
               more than MONO_TOL (bed mixing carries back some cooler water: a few 0.1 K), and
@@ -30,7 +32,7 @@ import lfb
 
 N_PARTICLES = 2244
 T_IN, T_0 = 373.15, 298.15
-ENERGY_TOL = 1e-5
+ENERGY_TOL = 1e-8
 MONO_TOL = 0.5          # [K]
 BOUND_TOL = 0.05        # [K]
 RISE_MIN = 0.5          # of T_IN - T_0
@@ -81,10 +83,15 @@ def main():
           % (rel[-1], worst, bed['E_particles'][-1], bed['E_in'][-1]))
     check(worst < ENERGY_TOL, 'energy balance |relResidual| < %g at every step' % ENERGY_TOL)
 
-    t, T = lfb.surface_average(case, 'monitorT')
-    t, T = zip(*[(a, b) for a, b in zip(t, T) if a <= 15.0])
-    r = rising('monitor plane', t, T, 15.0)
-    check(r >= RISE_MIN, 'monitor plane T risen by >= %.2f of T_in - T_0' % RISE_MIN)
+    try:
+        t, T = lfb.surface_average(case, 'monitorT')
+    except OSError:
+        t = []
+    check(len(t) > 0, 'monitor plane output (postProcessing/monitorT) present')
+    if t:
+        t, T = zip(*[(a, b) for a, b in zip(t, T) if a <= 15.0])
+        r = rising('monitor plane', t, T, 15.0)
+        check(r >= RISE_MIN, 'monitor plane T risen by >= %.2f of T_in - T_0' % RISE_MIN)
 
     t, T = lfb.outlet_temperature(case)
     t, T = zip(*[(a, b) for a, b in zip(t, T) if a <= 15.0])

@@ -5,7 +5,7 @@
 import os
 import sys
 
-from paraview.simple import (OpenFOAMReader, ExtractBlock, Glyph, Transform, Show, Hide,
+from paraview.simple import (ProgrammableSource, OpenFOAMReader, ExtractBlock, Glyph, Transform, Show, Hide,
                              CreateView, GetColorTransferFunction, SaveScreenshot, Text,
                              GetAnimationScene, GetScalarBar)
 
@@ -19,6 +19,7 @@ os.makedirs(out, exist_ok=True)
 
 reader = OpenFOAMReader(FileName=foam)
 reader.SkipZeroTime = 0
+reader.SMProxy.InvokeCommand('Refresh')     # the property takes effect on a refresh
 reader.MeshRegions = ['internalMesh', 'lagrangian/thermalDEMCloud']
 reader.CellArrays = ['T', 'alpha']
 reader.LagrangianArrays = ['T', 'd']
@@ -35,6 +36,31 @@ spheres.ScaleFactor = 1.0
 spheres.GlyphMode = 'All Points'
 spheres.GlyphType.ThetaResolution = 12
 spheres.GlyphType.PhiResolution = 12
+# t = 0: the solver starts from constant/particlePositions (no 0/lagrangian): show those
+# centres, at the initial 25 C
+initial = ProgrammableSource(OutputDataSetType='vtkPolyData')
+initial.Script = '''
+import re
+import vtk
+pts = vtk.vtkPoints()
+num = r'([-+0-9.eE]+)'
+for line in open(%r):
+    m = re.match(r'^\\(\\s*' + num + r'\\s+' + num + r'\\s+' + num + r'\\s*\\)\\s*$', line)
+    if m:
+        pts.InsertNextPoint(*[float(v) for v in m.groups()])
+out = self.GetPolyDataOutput()
+out.SetPoints(pts)
+for name, value in (('T', 298.15), ('d', 0.0015)):
+    a = vtk.vtkDoubleArray()
+    a.SetName(name)
+    a.SetNumberOfTuples(pts.GetNumberOfPoints())
+    a.Fill(value)
+    out.GetPointData().AddArray(a)
+''' % os.path.join(case, 'constant', 'particlePositions')
+spheres0 = Glyph(Input=initial, GlyphType='Sphere')
+spheres0.ScaleArray = ['POINTS', 'd']
+spheres0.ScaleFactor = 1.0
+spheres0.GlyphMode = 'All Points'
 moved = Transform(Input=fluid)
 moved.Transform.Translate = [0.065, 0, 0]      # fluid field to the right of the particles
 
@@ -54,6 +80,9 @@ lut.AutomaticRescaleRangeMode = 'Never'
 sd = Show(spheres, view)
 sd.ColorArrayName = ['POINTS', 'T']
 sd.LookupTable = lut
+sd0 = Show(spheres0, view)
+sd0.ColorArrayName = ['POINTS', 'T']
+sd0.LookupTable = lut
 fd = Show(moved, view)
 fd.ColorArrayName = ['CELLS', 'T']
 fd.LookupTable = lut
@@ -62,6 +91,10 @@ bar.Title = 'T [K]'
 bar.TitleColor = [0, 0, 0]
 bar.LabelColor = [0, 0, 0]
 bar.Visibility = 1
+bar.ComponentTitle = ''
+bar.AutomaticLabelFormat = 0
+bar.LabelFormat = '%-#6.0f'
+bar.RangeLabelFormat = '%-#6.0f'
 label = Text()
 ld = Show(label, view)
 ld.Color = [0, 0, 0]
@@ -82,6 +115,8 @@ for t in times_wanted:
     if not near:
         print('snapshots.py: no output at t = %g s, skipped' % t)
         continue
+    sd.Visibility = int(t > 0)
+    sd0.Visibility = int(t == 0)
     scene.AnimationTime = near[0]
     view.ViewTime = near[0]
     label.Text = 't = %g s   particles | fluid T' % t
