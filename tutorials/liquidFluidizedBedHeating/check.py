@@ -21,6 +21,9 @@ Allrun on the full run). Exit status 1 if a check fails. Every bound and its rea
               with 8 s or more of heating also risen by RISE_MIN (the water needs about
               0.75 m / 0.187 m/s = 4 s to cross the column, so a shorter run only sees the
               monitor plane rise).
+  mid-plane   every centre within 1e-6 m of z = d/2: frontAndBack is not a DEM wall, so
+              nothing but the in-plane forces holds the particles in the slab; they are in
+              the plane exactly, a drift would be round-off (1e-19 m).
   particles T mean particle temperature non-decreasing (all water is at least as warm as
               the bed while heating) to 1e-9 K, and every particle between 25 C and 100 C.
 
@@ -31,6 +34,7 @@ import sys
 import lfb
 
 N_PARTICLES = 2244
+D = 0.0015              # particle diameter = slab thickness [m]
 T_IN, T_0 = 373.15, 298.15
 ENERGY_TOL = 1e-8
 MONO_TOL = 0.5          # [K]
@@ -76,6 +80,10 @@ def main():
     name, x, Tp = lfb.last_cloud(case)
     print('particles: %d at t = %s s (expected %d)' % (len(x), name, N_PARTICLES))
     check(len(x) == N_PARTICLES, 'no particle lost')
+    dz = max(abs(p[2] - 0.5 * D) for p in x)
+    print('particles: largest distance from the mid-plane z = d/2: %.3g m' % dz)
+    check(dz < 1e-6, 'particles stay on the mid-plane within 1e-6 m (frontAndBack is no DEM '
+          'wall: all forces lie in the plane)')
 
     rel = bed['relResidual']
     worst = max(abs(r) for r in rel)
