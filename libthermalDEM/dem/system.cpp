@@ -859,6 +859,7 @@ void System::step()
     const double dt = set_.dt;
     kick(0.5 * dt);
     drift(dt);
+    if (set_.afterDrift) set_.afterDrift();
     if (nl_.needsRebuild(p_)) rebuildLists();
     computeForces(dt);
     kick(0.5 * dt);

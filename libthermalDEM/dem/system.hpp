@@ -59,6 +59,9 @@ struct DEMSettings
     double maxInitialOverlap = 0.05;        // largest overlap / smaller radius at start [-]
     // Log sink for the stability report etc.; empty: std::clog.
     std::function<void(const std::string&)> log;
+    // Domain decomposition: called by step() after the drift, before the neighbour check and
+    // the force pass, e.g. to refresh the ghosts' x, v, omega, T from their owners. Empty: none.
+    std::function<void()> afterDrift;
 };
 
 // Everything a particle takes with it when it moves to another owner (domain decomposition):
