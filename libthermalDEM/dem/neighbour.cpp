@@ -166,6 +166,8 @@ void NeighbourList::rebuild(const Particles& p, double skinIn, bool withRolling)
         }
         start[i + 1] = std::uint32_t(j.size());
     }
+    wasTouching.resize(j.size());
+    for (std::size_t e = 0; e < j.size(); ++e) wasTouching[e] = vn0[e] != 0;
     owner.resize(j.size());
     for (std::size_t i = 0; i < n; ++i)
         for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) owner[e] = std::uint32_t(i);
@@ -197,6 +199,7 @@ void NeighbourList::restore(std::size_t i, const std::vector<HistoryRecord>& h, 
             if (p.gid[j[e]] != r.partnerGid) continue;
             shear[e] = r.state.shear;
             vn0[e] = r.state.vn0;
+            wasTouching[e] = r.state.vn0 != 0;
             if (!roll.empty()) roll[e] = r.state.roll;
         }
     }

@@ -43,6 +43,7 @@ public:
     std::vector<Vec3> shear;
     std::vector<double> vn0;
     std::vector<Vec3> roll;         // empty unless built withRolling
+    std::vector<std::uint8_t> wasTouching;  // pair overlapped at the last force evaluation
 
     double skin = 0;
     long builds = 0;

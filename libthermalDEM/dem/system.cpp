@@ -477,7 +477,6 @@ void System::collectContacts(std::size_t e0, std::size_t e1)
     const double* rad = p_.radius.data();
     const std::uint32_t* __restrict own = nl_.owner.data();
     const std::uint32_t* __restrict jl = nl_.j.data();
-    const double* vn0 = nl_.vn0.data();
     std::uint8_t* __restrict touch = batch_.touch.data();
     // (a) touching flags, vectorised over entries
 #pragma omp simd
@@ -493,16 +492,18 @@ void System::collectContacts(std::size_t e0, std::size_t e1)
     std::uint32_t* __restrict be = batch_.e.data();
     std::uint32_t* __restrict bk = batch_.k.data();
     std::uint32_t* __restrict rel = batch_.released.data();
+    std::uint8_t* __restrict was = nl_.wasTouching.data();
     std::size_t nc = 0, nr = 0;
     for (std::size_t e = e0; e < e1; ++e)
     {
-        const bool t = touch[e - e0];
+        const std::uint8_t t = touch[e - e0];
         bi[nc] = own[e];
         be[nc] = std::uint32_t(e);
         bk[nc] = jl[e];
-        nc += std::size_t(t);
+        nc += t;
         rel[nr] = std::uint32_t(e);
-        nr += std::size_t((!t) & (vn0[e] != 0));
+        nr += was[e] & (t ^ 1);     // touched last time, not now
+        was[e] = t;
     }
     batch_.n = nc;
     // (c) contacts that ended this step (rare)
