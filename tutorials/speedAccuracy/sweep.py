@@ -1,0 +1,295 @@
+#!/usr/bin/python3
+"""Runs the speed-accuracy sweep on a shortened flagship (tutorials/liquidFluidizedBedHeating).
+
+Every variant is a scratch copy of the flagship's 0.orig/, constant/ and system/ (copied once
+per sweep into <work>/template, so all variants see the same case even if the flagship is being
+edited meanwhile), changed with foamDictionary/sed on the copy, run with one copy of the solver
+binary (<work>/bin/thermalDEMFoam, also taken once per sweep), and reduced to
+<work>/results/<name>/: bed.dat, monitorT.dat, outletT.dat, meta.json (settings, the advisor's
+limits, CPU and wall time).
+
+    sweep.py [--work DIR] [--end T] [--jobs N] [--only name,name] [--set reduced|full] [--list]
+
+The demDeltaT of a variant is the largest deltaT/n (whole n, the solver's rule) not above the
+stability advisor's mechanical limit (or that limit times --dem-fraction), found by a probe run
+with demDeltaT 1 s, which the advisor refuses while printing its limits (kept in meta.json).
+"""
+import argparse, json, math, os, re, shutil, subprocess, sys, time
+from concurrent.futures import ThreadPoolExecutor
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+FLAGSHIP = os.path.normpath(os.path.join(HERE, "..", "liquidFluidizedBedHeating"))
+EREAL = 6.9e10
+
+# ---------------------------------------------------------------------------------------------
+# The variants. Keys: E [Pa], corr (conductionCorrection), cvf (cellVoidFraction),
+# dt (CFD deltaT [s]), demFraction (demDeltaT <= demFraction x the advisor's limit),
+# mesh (nx, ny) of blockMesh (flagship 17 x 250). group: the family on the chart.
+# demDeltaT: fixed [s] (the flagship's 5e-6), or None: the advisor's limit x demFraction
+BASE = dict(E=3e7, corr="ZhouYuZulli", cvf="divided", dt=1e-3, demDeltaT=5e-6, demFraction=1.0,
+            mesh=(17, 250))
+
+
+def V(name, group, **kw):
+    d = dict(BASE)
+    d.update(kw)
+    d["name"], d["group"] = name, group
+    return d
+
+
+def variants(which):
+    """In the order they run (most telling first, so a sweep cut short still has a chart)."""
+    v = []
+    # reference: the stiffest modulus affordable (10x softer than aluminium's 69 GPa, 230x
+    # stiffer than the flagship's), half the flagship's CFD step, the DEM step at the advisor's
+    # limit (N about 800)
+    v.append(V("reference", "reference", E=6.9e9, dt=5e-4, demDeltaT=None))
+    v.append(V("flagship", "flagship"))                   # E 3e7 (2300x), ZhouYuZulli, divided
+    for corr in ["none", "Morris"]:                       # the flagship's E, other corrections
+        v.append(V("E2300x_%s" % corr, "E/" + corr, corr=corr))
+    Es = [6.9e6, 6.9e7, 6.9e8] if which == "reduced" else [6.9e6, 6.9e7, 6.9e8, 6.9e9]
+    for E in Es:                                          # softened 10,000x .. 10x
+        for corr in ["none", "ZhouYuZulli", "Morris"]:
+            if E == 6.9e9 and corr == "ZhouYuZulli":
+                v.append(V("E10x_ZhouYuZulli_dt1e-3", "E/ZhouYuZulli", E=E, demDeltaT=None))
+                continue
+            v.append(V("E%.0fx_%s" % (EREAL / E, corr), "E/" + corr, E=E, corr=corr,
+                       demDeltaT=None))
+        if E == 6.9e6:
+            v.append(V("centre", "void fraction", cvf="centre"))
+            v.append(V("dt2e-3", "coupling N", dt=2e-3))
+            v.append(V("mesh9x125", "mesh", mesh=(9, 125)))
+    # coupling interval N = deltaT/demDeltaT at the flagship's E (demDeltaT ~5e-6 s)
+    v.append(V("dt5e-4", "coupling N", dt=5e-4))
+    v.append(V("mesh25x375", "mesh", mesh=(25, 375)))
+    if which == "full":
+        v.append(V("dt2.5e-4", "coupling N", dt=2.5e-4))
+        v.append(V("dt4e-3", "coupling N", dt=4e-3))
+        v.append(V("centre_E10000x", "void fraction", cvf="centre", E=6.9e6, demDeltaT=None))
+        v.append(V("mesh12x175", "mesh", mesh=(12, 175)))
+        v.append(V("mesh34x500", "mesh", mesh=(34, 500)))
+    return v
+
+
+BEDEXIT = """    bedExitT
+    {
+        type            surfaceFieldValue;
+        libs            (fieldFunctionObjects);
+        writeControl    timeStep;
+        writeInterval   1;
+        log             false;
+        writeFields     false;
+        regionType      sampledSurface;
+        name            bedExitPlane;
+        operation       areaAverage;
+        fields          (T);
+        sampledSurfaceDict
+        {
+            type        plane;
+            planeType   pointAndNormal;
+            pointAndNormalDict { point (0.0255 0.1215 0.00075); normal (0 1 0); }
+            interpolate false;
+        }
+    }
+"""
+
+
+# ---------------------------------------------------------------------------------------------
+def sh(cmd, cwd, log=None, env=None):
+    with open(log, "w") if log else open(os.devnull, "w") as out:
+        return subprocess.call(cmd, cwd=cwd, stdout=out, stderr=subprocess.STDOUT, shell=True,
+                               env=env)
+
+
+def setEntry(case, dictPath, entry, value):
+    rc = sh("foamDictionary -entry '%s' -set '%s' %s" % (entry, value, dictPath), case)
+    if rc != 0:
+        raise RuntimeError("foamDictionary -entry %s -set %s %s failed in %s"
+                           % (entry, value, dictPath, case))
+
+
+def makeCase(work, case, v, end, demDeltaT):
+    if os.path.exists(case):
+        shutil.rmtree(case)
+    tpl = os.path.join(work, "template")
+    os.makedirs(case)
+    for d in ["0.orig", "constant", "system"]:
+        shutil.copytree(os.path.join(tpl, d), os.path.join(case, d if d != "0.orig" else "0"))
+    tdp = "constant/thermalDEMProperties"
+    setEntry(case, tdp, "materials/aluminium/E", "%g" % v["E"])
+    setEntry(case, tdp, "conductionCorrection", v["corr"])
+    setEntry(case, tdp, "cellVoidFraction", v["cvf"])
+    # foamDictionary writes 6 digits, too few for deltaT/demDeltaT to be whole: regex
+    p = os.path.join(case, tdp)
+    txt = open(p).read()
+    txt, k = re.subn(r"^demDeltaT\s+[^;]*;", "demDeltaT       %.15g;" % demDeltaT, txt, flags=re.M)
+    if k != 1:
+        raise RuntimeError("demDeltaT not found in " + p)
+    open(p, "w").write(txt)
+    cd = "system/controlDict"
+    setEntry(case, cd, "deltaT", "%.12g" % v["dt"])
+    setEntry(case, cd, "endTime", "%.12g" % end)
+    setEntry(case, cd, "writeInterval", "%.12g" % end)    # fields only at the end
+    # the curves: every CFD step (interpolated onto a common time grid by chart.py)
+    setEntry(case, cd, "functions/outletT/writeInterval", "1")
+    setEntry(case, cd, "functions/monitorT/writeInterval", "1")
+    # T on a plane just above the settled bed (top 0.104 m), mid-cell of the flagship mesh:
+    # the fluid leaving the bed, which reaches the outlet (0.75 m) only after ~3 s
+    p = os.path.join(case, cd)
+    txt = open(p).read()
+    txt, k = re.subn(r"^functions\s*\{", "functions\n{\n" + BEDEXIT, txt, count=1, flags=re.M)
+    if k != 1:
+        raise RuntimeError("no functions {} in " + p)
+    open(p, "w").write(txt)
+    bm = os.path.join(case, "system/blockMeshDict")
+    txt = open(bm).read()
+    txt2 = re.sub(r"\(17 250 1\)", "(%d %d 1)" % tuple(v["mesh"]), txt)
+    if tuple(v["mesh"]) != (17, 250) and txt2 == txt:
+        raise RuntimeError("blockMeshDict: (17 250 1) not found")
+    open(bm, "w").write(txt2)
+    if sh("blockMesh", case, os.path.join(case, "log.blockMesh")) != 0:
+        raise RuntimeError("blockMesh failed in " + case)
+
+
+def parseAdvisor(log):
+    txt = open(log).read()
+    out = {}
+    for key, pat in [("rayleigh", r"Rayleigh time step\s+([0-9.eE+-]+) s"),
+                     ("contactTime", r"Hertz contact time at [0-9.]+ m/s\s+([0-9.eE+-]+) s"),
+                     ("mechLimit", r"mechanical limit on dt\s+([0-9.eE+-]+) s"),
+                     ("thermLimit", r"thermal limit on dt\s+([0-9.eE+-]+|inf) s")]:
+        m = re.search(pat, txt)
+        if m:
+            out[key] = float(m.group(1))
+    m = re.search(r"binding limit: (.*)", txt)
+    if m:
+        out["binding"] = m.group(1).strip()
+    return out, txt
+
+
+def probe(work, v, solver):
+    """The advisor's limits for this E: a run with demDeltaT 1 s, which it refuses."""
+    key = "probe_E%g" % v["E"]
+    cache = os.path.join(work, "results", key + ".json")
+    if os.path.exists(cache):
+        return json.load(open(cache))
+    case = os.path.join(work, "cases", key)
+    pv = dict(v, dt=1.0, mesh=BASE["mesh"])
+    makeCase(work, case, pv, 1.0, 1.0)
+    log = os.path.join(case, "log.probe")
+    rc = sh(solver, case, log)
+    lim, txt = parseAdvisor(log)
+    refused = re.findall(r"(dt <= [^;]*);", txt)
+    lim["refusal"] = refused[0] if refused else ""
+    m = re.search(r"= ([0-9.eE+-]+) s$", lim["refusal"])
+    if m:                               # the full-precision limit of the refusal message
+        lim["mechLimit"] = float(m.group(1))
+    lim["probeExit"] = rc
+    if "mechLimit" not in lim:
+        raise RuntimeError("probe: no advisor limit in " + log)
+    os.makedirs(os.path.dirname(cache), exist_ok=True)
+    json.dump(lim, open(cache, "w"), indent=1)
+    shutil.rmtree(case)
+    return lim
+
+
+def runVariant(work, v, end, solver):
+    res = os.path.join(work, "results", v["name"])
+    if os.path.exists(os.path.join(res, "meta.json")):
+        print("  %-22s done before, kept" % v["name"], flush=True)
+        return json.load(open(os.path.join(res, "meta.json")))
+    lim = probe(work, v, solver)
+    if v["demDeltaT"]:
+        n = int(round(v["dt"] / v["demDeltaT"]))
+    else:
+        n = math.ceil(v["dt"] / (v["demFraction"] * lim["mechLimit"]) - 1e-9)
+    demDeltaT = v["dt"] / n
+    case = os.path.join(work, "cases", v["name"])
+    makeCase(work, case, v, end, demDeltaT)
+    log = os.path.join(case, "log.thermalDEMFoam")
+    t0 = time.time()
+    print("  %-22s E %-8g %-11s %-7s dt %-7g N %-5d demDeltaT %.4g (limit %.4g) mesh %dx%d ..."
+          % (v["name"], v["E"], v["corr"], v["cvf"], v["dt"], n, demDeltaT, lim["mechLimit"],
+             v["mesh"][0], v["mesh"][1]), flush=True)
+    # the solver's known exit crash after End (see the flagship's scripts/functions) is ignored
+    rc = sh("/usr/bin/time -f 'TIME %e %U %S' " + solver, case, log)
+    wall = time.time() - t0
+    txt = open(log).read()
+    ok = bool(re.search(r"^End", txt, re.M)) and "time per phase" in txt
+    ex = re.findall(r"ExecutionTime = ([0-9.eE+-]+) s\s+ClockTime = ([0-9.eE+-]+) s", txt)
+    m = re.search(r"time per phase.*?\n\s+total\s+([0-9.]+)", txt, re.S)
+    phases = dict((a, float(b)) for a, b in
+                  re.findall(r"^\s{4}(locate|voidFraction|interpolate|exchange|DEM|deposit|"
+                             r"fluid solve|output)\s+([0-9.]+)", txt, re.M))
+    tm = re.search(r"TIME ([0-9.]+) ([0-9.]+) ([0-9.]+)", txt)
+    meta = dict(v, demDeltaT=demDeltaT, N=n, advisor=lim, end=end, exit=rc, ok=ok,
+                cpu=float(ex[-1][0]) if ex else None, clock=float(ex[-1][1]) if ex else None,
+                phaseTotal=float(m.group(1)) if m else None, phases=phases,
+                userSys=(float(tm.group(2)) + float(tm.group(3))) if tm else None,
+                wall=wall, loadavg=os.getloadavg()[0], finished=time.strftime("%H:%M:%S"))
+    os.makedirs(res, exist_ok=True)
+    for src, dst in [("postProcessing/thermalDEM/0/bed.dat", "bed.dat"),
+                     ("postProcessing/outletT/0/surfaceFieldValue.dat", "outletT.dat"),
+                     ("postProcessing/monitorT/0/surfaceFieldValue.dat", "monitorT.dat"),
+                     ("postProcessing/bedExitT/0/surfaceFieldValue.dat", "bedExitT.dat")]:
+        if os.path.exists(os.path.join(case, src)):
+            shutil.copy(os.path.join(case, src), os.path.join(res, dst))
+    shutil.copy(log, os.path.join(res, "log.thermalDEMFoam"))
+    if not ok:
+        print("  %-22s FAILED (exit %d), see %s" % (v["name"], rc, log), flush=True)
+        print("".join(txt.splitlines(True)[-15:]), flush=True)
+        meta["error"] = "".join(txt.splitlines(True)[-15:])
+    else:
+        print("  %-22s %.0f s CPU, %.0f s wall" % (v["name"], meta["cpu"], wall), flush=True)
+        shutil.rmtree(case)     # the curves and the log are kept in results/
+    json.dump(meta, open(os.path.join(res, "meta.json"), "w"), indent=1)
+    return meta
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--work", default=os.path.join(HERE, "run"))
+    ap.add_argument("--end", type=float, default=1.0)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--set", default="full", choices=["reduced", "full"])
+    ap.add_argument("--only", default="")
+    ap.add_argument("--list", action="store_true")
+    a = ap.parse_args()
+    vs = variants(a.set)
+    if a.only:
+        names = a.only.split(",")
+        vs = [v for v in vs if v["name"] in names]
+    if a.list:
+        for v in vs:
+            print(v["name"], v["group"], v["E"], v["corr"], v["cvf"], v["dt"], v["mesh"])
+        return
+    work = os.path.abspath(a.work)
+    os.makedirs(os.path.join(work, "results"), exist_ok=True)
+    tpl = os.path.join(work, "template")
+    if not os.path.exists(tpl):
+        os.makedirs(tpl)
+        for d in ["0.orig", "constant", "system"]:
+            shutil.copytree(os.path.join(FLAGSHIP, d), os.path.join(tpl, d))
+        os.makedirs(os.path.join(work, "bin"), exist_ok=True)
+        src = shutil.which("thermalDEMFoam")
+        if not src:
+            sys.exit("sweep.py: thermalDEMFoam not on PATH (source etc/bashrc)")
+        shutil.copy2(src, os.path.join(work, "bin", "thermalDEMFoam"))
+        with open(os.path.join(work, "template", "ORIGIN"), "w") as f:
+            f.write("copied %s from %s and %s\n" % (time.ctime(), FLAGSHIP, src))
+    solver = os.path.join(work, "bin", "thermalDEMFoam")
+    json.dump(dict(end=a.end, set=a.set), open(os.path.join(work, "results", "sweep.json"), "w"))
+    print("sweep.py: %d variants, 0 -> %g s, %d at a time, in %s" % (len(vs), a.end, a.jobs, work),
+          flush=True)
+    # probes first (serially: they share a cache per E)
+    for E in sorted(set(v["E"] for v in vs)):
+        lim = probe(work, next(v for v in vs if v["E"] == E), solver)
+        print("  advisor at E = %-8g: mechanical limit %.4g s (%s); Rayleigh %.4g s, contact "
+              "time %.4g s" % (E, lim["mechLimit"], lim.get("binding", "?"), lim["rayleigh"],
+                               lim["contactTime"]), flush=True)
+    with ThreadPoolExecutor(max_workers=a.jobs) as ex:
+        list(ex.map(lambda v: runVariant(work, v, a.end, solver), vs))
+
+
+if __name__ == "__main__":
+    main()
