@@ -62,6 +62,10 @@ def variants(which):
     # coupling interval N = deltaT/demDeltaT at the flagship's E (demDeltaT ~5e-6 s)
     v.append(V("dt5e-4", "coupling N", dt=5e-4))
     v.append(V("mesh25x375", "mesh", mesh=(25, 375)))
+    # the noise floor: the flagship with a DEM step 0.5 % shorter (N 201), which changes nothing
+    # physical; the particle trajectories are chaotic, so it measures how far apart two
+    # equally good runs end up
+    v.append(V("flagship_N201", "noise", demDeltaT=1e-3 / 201))
     if which == "full":
         v.append(V("dt2.5e-4", "coupling N", dt=2.5e-4))
         v.append(V("dt4e-3", "coupling N", dt=4e-3))
@@ -254,6 +258,8 @@ def main():
     ap.add_argument("--set", default="full", choices=["reduced", "full"])
     ap.add_argument("--only", default="")
     ap.add_argument("--list", action="store_true")
+    ap.add_argument("--solver", default=shutil.which("thermalDEMFoam") or "",
+                    help="the binary to copy (once) into <work>/bin; default: thermalDEMFoam on PATH")
     a = ap.parse_args()
     vs = variants(a.set)
     if a.only:
@@ -271,9 +277,9 @@ def main():
         for d in ["0.orig", "constant", "system"]:
             shutil.copytree(os.path.join(FLAGSHIP, d), os.path.join(tpl, d))
         os.makedirs(os.path.join(work, "bin"), exist_ok=True)
-        src = shutil.which("thermalDEMFoam")
-        if not src:
-            sys.exit("sweep.py: thermalDEMFoam not on PATH (source etc/bashrc)")
+        src = a.solver
+        if not src or not os.path.exists(src):
+            sys.exit("sweep.py: no solver binary %r (source etc/bashrc, or --solver)" % src)
         shutil.copy2(src, os.path.join(work, "bin", "thermalDEMFoam"))
         with open(os.path.join(work, "template", "ORIGIN"), "w") as f:
             f.write("copied %s from %s and %s\n" % (time.ctime(), FLAGSHIP, src))

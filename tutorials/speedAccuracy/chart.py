@@ -1,0 +1,191 @@
+#!/usr/bin/python3
+"""The speed-accuracy chart from the results of sweep.py.
+
+    chart.py [--work DIR] [--out DIR]
+
+Errors of a variant against the reference, on a common time grid (every 0.01 s up to the
+sweep's end; the curves are interpolated linearly), as RMS differences of the normalised
+temperature theta = (T - T0)/(Tin - T0) (seed eq. 16; T0 = 25 C, Tin = 100 C, so 0.01 is
+0.75 K):
+    err_Tp       mean particle temperature (bed.dat, Tp_mean)
+    err_bedExit  fluid T on the plane y = 0.1215 m just above the settled bed (the fluid
+                 leaving the bed; what the outlet sees ~3 s later)
+    err_monitor  fluid T on the flagship's monitor plane y = 0.2015 m
+    err_outlet   fluid T at the outlet (surfaceFieldValue outletT; still 25 C in a short run,
+                 so ~0: listed for completeness)
+    err          max(err_Tp, err_bedExit): the error the chart's Pareto front is drawn for
+Cost: cpu, the solver's ExecutionTime [s] (CPU time of the process; on a shared machine the
+wall time, clock = ClockTime, depends on what else runs; both are in the CSV).
+Writes <out>/speedAccuracy.csv, speedAccuracy.png (error vs CPU time, log-log, Pareto front),
+curves.png (the curves themselves).
+"""
+import argparse, csv, glob, json, os
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+T0, TIN = 298.15, 373.15
+
+
+def load(path, col=1):
+    if not os.path.exists(path):
+        return None
+    rows = []
+    for line in open(path):
+        if line.startswith("#") or not line.strip():
+            continue
+        f = line.split()
+        try:
+            rows.append((float(f[0]), float(f[col])))
+        except (ValueError, IndexError):
+            pass
+    return np.array(rows) if rows else None
+
+
+def curves(res):
+    return dict(Tp=load(os.path.join(res, "bed.dat"), 1),
+                bedExit=load(os.path.join(res, "bedExitT.dat")),
+                monitor=load(os.path.join(res, "monitorT.dat")),
+                outlet=load(os.path.join(res, "outletT.dat")),
+                porosity=load(os.path.join(res, "bed.dat"), 4))
+
+
+def theta(c, grid):
+    if c is None or len(c) < 2 or c[-1, 0] < grid[-1] - 1e-9:
+        return None
+    return (np.interp(grid, c[:, 0], c[:, 1]) - T0) / (TIN - T0)
+
+
+def pareto(points):
+    """Indices of the points (cost, err) no other point beats in both."""
+    idx = []
+    for i, (c, e) in enumerate(points):
+        if not any((c2 <= c and e2 <= e) and (c2 < c or e2 < e)
+                   for j, (c2, e2) in enumerate(points) if j != i):
+            idx.append(i)
+    return sorted(idx, key=lambda i: points[i][0])
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--work", default=os.path.join(HERE, "run"))
+    ap.add_argument("--out", default=HERE)
+    a = ap.parse_args()
+    resd = os.path.join(a.work, "results")
+    metas = []
+    for m in sorted(glob.glob(os.path.join(resd, "*", "meta.json"))):
+        meta = json.load(open(m))
+        meta["dir"] = os.path.dirname(m)
+        metas.append(meta)
+    ref = next((m for m in metas if m["name"] == "reference" and m["ok"]), None)
+    if ref is None:
+        raise SystemExit("chart.py: no finished reference in " + resd)
+    end = ref["end"]
+    grid = np.arange(0.01, end + 1e-9, 0.01)
+    rc = curves(ref["dir"])
+    rth = {k: theta(rc[k], grid) for k in ["Tp", "bedExit", "monitor", "outlet"]}
+    rows = []
+    for m in metas:
+        row = dict(name=m["name"], group=m["group"], E=m["E"], softening=6.9e10 / m["E"],
+                   conductionCorrection=m["corr"], cellVoidFraction=m["cvf"], deltaT=m["dt"],
+                   demDeltaT=m["demDeltaT"], N=m["N"],
+                   advisorLimit=m["advisor"]["mechLimit"], mesh="%dx%d" % tuple(m["mesh"]),
+                   end=m["end"], ok=m["ok"], cpu=m["cpu"], clock=m["clock"],
+                   phaseTotal=m["phaseTotal"], DEMshare=(m["phases"].get("DEM", 0) /
+                                                         m["phaseTotal"]) if m["phaseTotal"] else None)
+        if m["ok"] and m["end"] == end:
+            c = curves(m["dir"])
+            for k in ["Tp", "bedExit", "monitor", "outlet"]:
+                th = theta(c[k], grid)
+                row["err_" + k] = (float(np.sqrt(np.mean((th - rth[k]) ** 2)))
+                                   if th is not None and rth[k] is not None else None)
+            row["err"] = max(row["err_Tp"], row["err_bedExit"])
+            row["theta_Tp_end"] = float(theta(c["Tp"], grid)[-1])
+            row["theta_bedExit_end"] = float(theta(c["bedExit"], grid)[-1])
+        rows.append(row)
+    order = {n: i for i, n in enumerate(["reference", "flagship"])}
+    rows.sort(key=lambda r: (order.get(r["name"], 2), r["group"], r["cpu"] or 0))
+    keys = ["name", "group", "softening", "E", "conductionCorrection", "cellVoidFraction",
+            "deltaT", "demDeltaT", "N", "advisorLimit", "mesh", "end", "ok", "cpu", "clock",
+            "phaseTotal", "DEMshare", "err", "err_Tp", "err_bedExit", "err_monitor",
+            "err_outlet", "theta_Tp_end", "theta_bedExit_end", "pareto"]
+    var = [r for r in rows if r["group"] not in ("reference", "noise") and r.get("err") is not None]
+    noise = next((r for r in rows if r["group"] == "noise" and r.get("err") is not None), None)
+    front = [var[i]["name"] for i in pareto([(r["cpu"], r["err"]) for r in var])]
+    for r in rows:
+        r["pareto"] = "yes" if r["name"] in front else ""
+    csvPath = os.path.join(a.out, "speedAccuracy.csv")
+    with open(csvPath, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("%.4g" % r[k] if isinstance(r.get(k), float) else r.get(k, ""))
+                        for k in keys})
+
+    # ---- the chart
+    groups = sorted(set(r["group"] for r in var))
+    marker = {"flagship": ("*", "k"), "E/none": ("o", "tab:red"),
+              "E/ZhouYuZulli": ("s", "tab:blue"), "E/Morris": ("^", "tab:green"),
+              "coupling N": ("D", "tab:purple"), "void fraction": ("P", "tab:orange"),
+              "mesh": ("X", "tab:brown")}
+    fig, axs = plt.subplots(1, 3, figsize=(18, 6))
+    for ax, key, title in [(axs[0], "err", "max(particle, bed-exit fluid)"),
+                           (axs[1], "err_Tp", "mean particle temperature"),
+                           (axs[2], "err_bedExit", "fluid T leaving the bed (y = 0.1215 m)")]:
+        for g in groups:
+            pts = [r for r in var if r["group"] == g]
+            mk, col = marker.get(g, ("v", "grey"))
+            ax.scatter([r["cpu"] for r in pts], [max(r[key], 1e-5) for r in pts], marker=mk,
+                       color=col, s=140 if g == "flagship" else 60, label=g, zorder=3)
+            for r in pts:
+                ax.annotate(r["name"].replace("_ZhouYuZulli", "_ZYZ"), (r["cpu"], max(r[key], 1e-5)),
+                            fontsize=7, xytext=(4, 3), textcoords="offset points")
+        fr = [var[i] for i in pareto([(r["cpu"], r[key]) for r in var])]
+        ax.step([r["cpu"] for r in fr], [max(r[key], 1e-5) for r in fr], where="post",
+                color="k", lw=1, ls="--", label="Pareto front", zorder=2)
+        if noise:
+            ax.axhline(noise[key], color="tab:gray", lw=1, ls="-.",
+                       label="noise floor (%s)" % noise["name"])
+        ax.axvline(ref["cpu"], color="grey", lw=0.8, ls=":")
+        ax.annotate("reference (%.0f s)" % ref["cpu"], (ref["cpu"], ax.get_ylim()[0]),
+                    rotation=90, fontsize=7, va="bottom", ha="right", color="grey")
+        ax.set_xscale("log"); ax.set_yscale("log")
+        ax.set_xlabel("CPU time of the run [s] (solver ExecutionTime, %g s of heating)" % end)
+        ax.set_ylabel("RMS error of theta = (T - T0)/(Tin - T0) vs reference")
+        ax.set_title(title)
+        ax.grid(True, which="both", alpha=0.3)
+    axs[0].legend(fontsize=8, loc="best")
+    fig.suptitle("Speed-accuracy: shortened liquidFluidizedBedHeating (reference: E = %g Pa, "
+                 "%s, deltaT %g s, N %d)" % (ref["E"], ref["corr"], ref["dt"], ref["N"]))
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, "speedAccuracy.png"), dpi=80)
+
+    fig, axs = plt.subplots(1, 3, figsize=(18, 5))
+    for m in [ref] + [m for m in metas if m["ok"] and m["name"] != "reference"]:
+        c = curves(m["dir"])
+        kw = dict(lw=2.5, color="k") if m["name"] == "reference" else dict(lw=0.8)
+        for ax, k in zip(axs, ["Tp", "bedExit", "porosity"]):
+            if c[k] is not None:
+                y = c[k][:, 1] if k == "porosity" else (c[k][:, 1] - T0) / (TIN - T0)
+                ax.plot(c[k][:, 0], y, label=m["name"], **kw)
+    for ax, t in zip(axs, ["theta of mean particle T", "theta of fluid T at y = 0.1215 m",
+                           "mean particle void fraction"]):
+        ax.set_xlabel("t [s]"); ax.set_title(t); ax.grid(alpha=0.3)
+    axs[2].legend(fontsize=6, ncol=2)
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, "curves.png"), dpi=70)
+
+    print("%-24s %-14s %8s %8s %9s %9s %9s %s" % ("variant", "group", "cpu[s]", "clock[s]",
+                                                   "err", "err_Tp", "err_exit", "pareto"))
+    for r in rows:
+        f = lambda x: "%9.2e" % x if isinstance(x, float) else "%9s" % "-"
+        print("%-24s %-14s %8.0f %8.0f %s %s %s %s" % (r["name"], r["group"], r["cpu"] or 0,
+              r["clock"] or 0, f(r.get("err")), f(r.get("err_Tp")), f(r.get("err_bedExit")),
+              r["pareto"]))
+    print("chart.py: wrote %s, speedAccuracy.png, curves.png" % csvPath)
+
+
+if __name__ == "__main__":
+    main()
