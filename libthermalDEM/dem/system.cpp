@@ -120,6 +120,18 @@ void System::initialise()
                 2 * c.lambdaH * conductanceCorrection(correction_, c.Estar, c.EstarReal), c.e};
         }
     }
+    pairTable_ = PairTable();
+    for (const auto& q : pairKernel_)
+    {
+        pairTable_.Estar.push_back(q.k.Estar);
+        pairTable_.Gstar.push_back(q.k.Gstar);
+        pairTable_.damp.push_back(q.k.damp);
+        pairTable_.tanRatio.push_back(q.k.tanRatio);
+        pairTable_.mu.push_back(q.k.mu);
+        pairTable_.muRoll.push_back(q.k.muRoll);
+        pairTable_.rollDamping.push_back(q.k.rollDamping);
+        pairTable_.cond.push_back(q.cond);
+    }
     auto wallKernels = [&](int mat, bool rigid)
     {
         std::vector<PairKernel> k(nm);
@@ -506,8 +518,14 @@ void System::collectContacts(std::size_t e0, std::size_t e1)
         was[e] = t;
     }
     batch_.n = nc;
-    // (c) contacts that ended this step (rare)
     const int nm = mats_.size();
+    if (nm > 1)
+    {
+        const int* mat = p_.material.data();
+        for (std::size_t c = 0; c < nc; ++c)
+            batch_.pairType[c] = std::uint32_t(mat[bi[c]] * nm + mat[bk[c]]);
+    }
+    // (c) contacts that ended this step (rare)
     for (std::size_t r = 0; r < nr; ++r)
     {
         const std::uint32_t e = rel[r], i = own[e], k = jl[e];
@@ -541,6 +559,7 @@ void System::pairBatch(double dt)
     const std::uint32_t* bi = batch_.i.data();
     const std::uint32_t* be = batch_.e.data();
     const std::uint32_t* bk = batch_.k.data();
+    const std::uint32_t* bp = batch_.pairType.data();
     double* fx = batch_.fx.data(); double* fy = batch_.fy.data(); double* fz = batch_.fz.data();
     double* tx = batch_.tx.data(); double* ty = batch_.ty.data(); double* tz = batch_.tz.data();
     double* mx = batch_.mx.data(); double* my = batch_.my.data(); double* mz = batch_.mz.data();
@@ -548,8 +567,18 @@ void System::pairBatch(double dt)
     double* hc = batch_.h.data();
     double* pd = batch_.damp.data();
     double* ps = batch_.slip.data();
-    const PairKernel* table = pairKernel_.data();
-    const PairKernel K0 = pairKernel_[0];
+    // per-pair coefficients as flat arrays (field-wise gathers vectorise, struct refs do not)
+    const double* tE = pairTable_.Estar.data();
+    const double* tG = pairTable_.Gstar.data();
+    const double* tD = pairTable_.damp.data();
+    const double* tT = pairTable_.tanRatio.data();
+    const double* tM = pairTable_.mu.data();
+    const double* tMr = pairTable_.muRoll.data();
+    const double* tRd = pairTable_.rollDamping.data();
+    const double* tC = pairTable_.cond.data();
+    const KernelCoefficients& k0 = pairKernel_[0].k;
+    const double E0 = k0.Estar, G0 = k0.Gstar, d0 = k0.damp, t0 = k0.tanRatio, mu0 = k0.mu;
+    const double mr0 = k0.muRoll, rd0 = k0.rollDamping, c0 = pairKernel_[0].cond;
     const bool conduct = set_.conduction;
 
 #pragma omp simd
@@ -557,7 +586,12 @@ void System::pairBatch(double dt)
     {
         // component-wise loads and stores: aggregate copies would stop the vectoriser
         const std::uint32_t i = bi[c], e = be[c], k = bk[c];   // no gather of gathered indices
-        const PairKernel& K = Uniform ? K0 : table[mat[i] * nm + mat[k]];
+        const std::uint32_t q = Uniform ? 0 : bp[c];          // pair type, from the compaction
+        const KernelCoefficients kc{Uniform ? E0 : tE[q], Uniform ? G0 : tG[q],
+                                    Uniform ? d0 : tD[q], Uniform ? t0 : tT[q],
+                                    Uniform ? mu0 : tM[q], Uniform ? mr0 : tMr[q],
+                                    Uniform ? rd0 : tRd[q]};
+        const double cond = Uniform ? c0 : tC[q];
         const Vec3 d{x[3 * i + 0] - x[3 * k + 0], x[3 * i + 1] - x[3 * k + 1], x[3 * i + 2] - x[3 * k + 2]};
         const double ri = rad[i], rk = rad[k], R = ri + rk;
         const double dist = std::sqrt(norm2(d));
@@ -580,7 +614,7 @@ void System::pairBatch(double dt)
         }
         Vec3 sh{shear[3 * e + 0], shear[3 * e + 1], shear[3 * e + 2]};
         double v0 = vn0[e];
-        const ContactResult r = hertzMindlinT<Rolling, Budget, Advance>(g, K.k, sh, rl, v0, dt);
+        const ContactResult r = hertzMindlinT<Rolling, Budget, Advance>(g, kc, sh, rl, v0, dt);
         shear[3 * e + 0] = sh.x; shear[3 * e + 1] = sh.y; shear[3 * e + 2] = sh.z;
         vn0[e] = v0;
         if (Rolling)
@@ -591,7 +625,7 @@ void System::pairBatch(double dt)
         fx[c] = r.force.x; fy[c] = r.force.y; fz[c] = r.force.z;
         const Vec3 tt = cross(g.n, r.ft);
         tx[c] = tt.x; ty[c] = tt.y; tz[c] = tt.z;
-        const double H = conduct ? K.cond * r.a : 0.0;
+        const double H = conduct ? cond * r.a : 0.0;
         hc[c] = H;
         qc[c] = H * (T[k] - T[i]);
         pd[c] = r.dampPower;

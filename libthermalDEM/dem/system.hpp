@@ -178,6 +178,8 @@ private:
     Diagnostics diag_;
     struct PairKernel { KernelCoefficients k; double cond; double e; };    // cond = 2 lambda_h corr
     std::vector<PairKernel> pairKernel_;                    // [matA * nMat + matB]
+    struct PairTable { std::vector<double> Estar, Gstar, damp, tanRatio, mu, muRoll, rollDamping, cond; };
+    PairTable pairTable_;                                   // the same, field by field
     std::vector<PairKernel> planeKernel_, meshKernel_;      // [wall * nMat + material]
     bool anyRolling_ = false;
     ConductionCorrection correction_ = ConductionCorrection::none;
@@ -197,12 +199,13 @@ private:
         static constexpr std::size_t chunk = 2048;     // list entries per batch
         std::size_t n = 0;
         std::vector<std::uint32_t> i, e, k;        // owner, list entry, partner
+        std::vector<std::uint32_t> pairType;       // matA * nMat + matB (several materials)
         std::vector<std::uint32_t> released;
         std::vector<std::uint8_t> touch;
         std::vector<double> fx, fy, fz, tx, ty, tz, mx, my, mz, q, h, damp, slip;
         void resize(std::size_t m)
         {
-            for (auto* a : {&i, &e, &k, &released}) a->resize(m);
+            for (auto* a : {&i, &e, &k, &released, &pairType}) a->resize(m);
             touch.resize(m);
             for (auto* a : {&fx, &fy, &fz, &tx, &ty, &tz, &mx, &my, &mz, &q, &h, &damp, &slip})
                 a->resize(m);

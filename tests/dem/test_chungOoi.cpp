@@ -157,3 +157,36 @@ TEST(ChungOoi, realisedRestitutionOfAPair)
         EXPECT_NEAR(r.v1.x / -1.0, e, 1e-3) << "e = " << e;
     }
 }
+
+// Two materials: glass on limestone head-on (E* and m* from both), and a pair restitution
+// set for the mixed pair only.
+TEST(ChungOoi, mixedMaterialPair)
+{
+    MaterialTable mats;
+    const int g = mats.add(material("glass", 4.8e10, 0.2, 2800, 0.9));
+    const int l = mats.add(material("limestone", 2.0e10, 0.25, 2500, 0.9));
+    mats.setPair(g, l, 0.5, 0.0);
+    const double R = 0.01, v = 1.0;
+    const double mg = 2800 * 4.0 / 3.0 * M_PI * R * R * R, ml = 2500 * 4.0 / 3.0 * M_PI * R * R * R;
+    const double Es = effectiveModulus(4.8e10, 0.2, 2.0e10, 0.25), ms = effectiveMass(mg, ml);
+    const double tc = hertzContactDuration(ms, Es, 0.5 * R, 2 * v);
+    DEMSettings s = quietSettings(tc / 2000);
+    s.maxImpactSpeed = 2 * v;
+    System sys(mats, s);
+    ParticleInit a, b;
+    a.radius = b.radius = R;
+    a.x = {-R * (1 + 1e-6), 0, 0};
+    b.x = {R * (1 + 1e-6), 0, 0};
+    a.v = {v, 0, 0};
+    b.v = {-v, 0, 0};
+    a.material = g;
+    b.material = l;
+    sys.addParticle(a);
+    sys.addParticle(b);
+    const auto r = runImpact(sys);
+    // realised e of the mixed pair = its own setting 0.5, not the materials' 0.9 (1e-3 as above)
+    const double e = (r.v2.x - r.v1.x) / (2 * v);
+    EXPECT_NEAR(e, 0.5, 1e-3);
+    // total momentum: exchanged equally (round-off)
+    EXPECT_NEAR(mg * r.v1.x + ml * r.v2.x, mg * v - ml * v, 1e-12);
+}
