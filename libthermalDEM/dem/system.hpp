@@ -132,6 +132,10 @@ public:
     // Energies now (elastic: stored in normal and tangential springs).
     EnergyBudget energy() const;
 
+    // Redo the stability report with the coupling fields as they are now (hS, beta, uFluid set
+    // after initialise()); conductances are those of the set-up. Throws like initialise().
+    const StabilityReport& reassessStability() { assessStability(); return report_; }
+
     // Zero fluidImpulse and fluidHeat (call after the fluid has taken them).
     void resetExchange();
 

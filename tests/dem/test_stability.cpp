@@ -143,3 +143,21 @@ TEST(Stability, thermalLimitAndExponentialIntegrator)
         EXPECT_NEAR(sys.particles().fluidHeat[0], m * c * (sys.particles().T[0] - 300), 1e-9);
     }
 }
+
+// Coupling fields set after initialise() are checked on request: a convective conductance
+// that makes the explicit integrator unstable is refused by reassessStability().
+TEST(Stability, reassessAfterCouplingFieldsChange)
+{
+    MaterialTable mats;
+    mats.add(material("m", 1e7, 0.3, 2500, 1.0, 0.0));
+    System sys(mats, quietSettings(1e-5));
+    ParticleInit p;
+    p.radius = 1e-3;
+    sys.addParticle(p);
+    sys.initialise();
+    const double mc = sys.particles().mass[0] * 1000;
+    sys.particles().hS[0] = 0.5 * mc / 1e-5;                 // limit 2e-5 s: still fine
+    EXPECT_NEAR(sys.reassessStability().thermalExplicit, 2e-5, 1e-17);   // m c / hS exactly
+    sys.particles().hS[0] = 10 * mc / 1e-5;                  // limit 1e-6 s < dt
+    EXPECT_THROW(sys.reassessStability(), InputError);
+}
