@@ -12,10 +12,15 @@ Allrun on the full run). Exit status 1 if a check fails. Every bound and its rea
               the same alphaPhi and T as the energy equation. What is left is round-off and
               the T solver's tolerance (1e-12): measured 1e-9 at the first step (small
               totals) and 2e-12 after 1.5 s; the bound 1e-8 keeps a factor 10 on the worst.
-  monitor T   the fluid temperature on a plane above the settled bed (area average,
-              postProcessing/monitorT) rises towards the inlet's 100 C without falling back by
-              more than MONO_TOL (bed mixing carries back some cooler water: a few 0.1 K), and
-              has risen by at least RISE_MIN of the inlet-bed difference by the end.
+  monitor T   (the heat front reaches the outlet only after ~4 s, so the short run watches two
+              planes, area averages in postProcessing/monitorLow|monitorHigh)
+              y = 0.0315 m, near the distributor: the water there has passed only particles
+              that heat up, and once the bed lifts off it is inlet water, so T rises towards
+              100 C; asserted non-decreasing within MONO_TOL (bed mixing) and risen by
+              RISE_MIN of the inlet-bed difference by the end.
+              y = 0.2015 m: risen by RISE_MIN, but not monotonic: the lifted bed's cold
+              particles pass through this plane (measured drops of 17 K at 1.1-1.3 s), so
+              only its rise and bounds are asserted.
   outlet T    bounded by the inlet and initial temperatures within BOUND_TOL (the scheme is
               bounded: limitedLinear, the exchange is exact), non-decreasing within MONO_TOL;
               with 8 s or more of heating also risen by RISE_MIN (the water needs about
@@ -59,14 +64,16 @@ def largest_drop(T):
     return drop
 
 
-def rising(name, t, T, t_heat):
+def rising(name, t, T, mono_tol):
     rise = (T[-1] - T_0) / (T_IN - T_0)
     print('%s: %d samples to t = %.3g s, T %.3f -> %.3f K (max %.3f K), rise %.3f of '
           'T_in - T_0, largest drop %.3g K' % (name, len(T), t[-1], T[0], T[-1], max(T), rise,
                                                largest_drop(T)))
     check(min(T) >= T_0 - BOUND_TOL and max(T) <= T_IN + BOUND_TOL,
           '%s T within [%.2f, %.2f] K +- %.2f K' % (name, T_0, T_IN, BOUND_TOL))
-    check(largest_drop(T) <= MONO_TOL, '%s T non-decreasing within %.2f K' % (name, MONO_TOL))
+    if mono_tol is not None:
+        check(largest_drop(T) <= mono_tol, '%s T non-decreasing within %.2f K'
+              % (name, mono_tol))
     return rise
 
 
@@ -91,19 +98,33 @@ def main():
           % (rel[-1], worst, bed['E_particles'][-1], bed['E_in'][-1]))
     check(worst < ENERGY_TOL, 'energy balance |relResidual| < %g at every step' % ENERGY_TOL)
 
-    try:
-        t, T = lfb.surface_average(case, 'monitorT')
-    except OSError:
-        t = []
-    check(len(t) > 0, 'monitor plane output (postProcessing/monitorT) present')
-    if t:
-        t, T = zip(*[(a, b) for a, b in zip(t, T) if a <= 15.0])
-        r = rising('monitor plane', t, T, 15.0)
-        check(r >= RISE_MIN, 'monitor plane T risen by >= %.2f of T_in - T_0' % RISE_MIN)
+    def monitor(*names):
+        for name in names:
+            try:
+                t, T = lfb.surface_average(case, name)
+            except OSError:
+                continue
+            return zip(*[(x, y) for x, y in zip(t, T) if x <= 15.0])
+        return None
+
+    low = monitor('monitorLow')
+    check(low is not None or t_end >= 8.0,
+          'monitorLow output present (needed when the run is too short for the outlet)')
+    if low:
+        t, T = low
+        r = rising('monitor plane y = 0.0315 m', t, T, MONO_TOL)
+        check(r >= RISE_MIN, 'monitor plane y = 0.0315 m: T risen by >= %.2f of T_in - T_0'
+              % RISE_MIN)
+    high = monitor('monitorHigh', 'monitorT')
+    if high:
+        t, T = high
+        r = rising('monitor plane y = 0.2015 m', t, T, None)
+        check(r >= RISE_MIN, 'monitor plane y = 0.2015 m: T risen by >= %.2f of T_in - T_0'
+              % RISE_MIN)
 
     t, T = lfb.outlet_temperature(case)
     t, T = zip(*[(a, b) for a, b in zip(t, T) if a <= 15.0])
-    r = rising('outlet', t, T, 15.0)
+    r = rising('outlet', t, T, MONO_TOL)
     if t[-1] >= 8.0:
         check(r >= RISE_MIN, 'outlet T risen by >= %.2f of T_in - T_0' % RISE_MIN)
 
