@@ -10,6 +10,7 @@
 #include <unistd.h>
 #include <fcntl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cmath>
@@ -80,20 +81,33 @@ std::vector<Sphere> load(const std::string& file)
     return s;
 }
 
-// Same packing at another size: tile the 0.03 m box along x and cut at x = L, dropping
-// spheres that would cross the new wall. Returns the box length along x.
+// Same packing at another size. Fewer spheres: the lowest n of the bed (the top is open, so
+// the rest stays as it settled, only less loaded). More: the bed tiled k times along x, the
+// box k times as long, cut at x = L if n is not a multiple. Returns the box length along x.
 double resize(std::vector<Sphere>& s, long n, double Lx)
 {
     const long base = long(s.size());
     if (n <= 0 || n == base) return Lx;
+    if (n < base)
+    {
+        std::sort(s.begin(), s.end(), [](const Sphere& a, const Sphere& b) { return a.x.z < b.x.z; });
+        s.resize(std::size_t(n));
+        return Lx;
+    }
     const long tiles = (n + base - 1) / base;
     std::vector<Sphere> t;
     for (long k = 0; k < tiles; ++k)
         for (const auto& p : s) t.push_back({{p.x.x + k * Lx, p.x.y, p.x.z}, p.r});
     const double L = Lx * double(n) / double(base);
     s.clear();
-    // keep spheres whose overlap with the new wall would be below 2 % of the radius
-    for (const auto& p : t) if (p.x.x + 0.98 * p.r <= L) s.push_back(p);
+    if (n % base == 0)
+    {
+        s = t;      // whole tiles: the spheres that touched x = 0 / 0.03 now touch their copies
+        return L;
+    }
+    // keep spheres that do not touch the new wall (an overlap of even 1 % of the radius would
+    // be ~1e4 g of push on this soft material and blow the bed up)
+    for (const auto& p : t) if (p.x.x + p.r <= L * (1 + 1e-12)) s.push_back(p);
     return L;
 }
 
@@ -105,14 +119,41 @@ double peakMB(int who)
 }
 
 // Runs LIGGGHTS on the scene, returns its loop seconds for the timed run (0: failed).
-double runLiggghts(const Options& o, double& peak)
+// For the scene as given it reads the copied files; for a resized scene (--particles) it
+// writes the same spheres and box into a data file and input of its own.
+double runLiggghts(const Options& o, const std::vector<Sphere>& s, double Lx, double& peak)
 {
     char tmpl[] = "/tmp/settledBedXXXXXX";
     if (!mkdtemp(tmpl)) return 0;
     const std::string dir = tmpl;
     const std::string dataLink = dir + "/settledBed.data";
-    if (symlink((o.data + "/settledBed.data").c_str(), dataLink.c_str()) != 0) return 0;
-    const std::string in = o.data + "/in.liggghts", log = dir + "/log.liggghts";
+    std::string in = o.data + "/in.liggghts";
+    if (o.particles <= 0)
+    {
+        if (symlink((o.data + "/settledBed.data").c_str(), dataLink.c_str()) != 0) return 0;
+    }
+    else
+    {
+        std::ofstream d(dataLink);
+        d.precision(10);
+        d << "LIGGGHTS data file: settled bed of " << s.size() << " spheres (tiled)\n\n"
+          << s.size() << " atoms\n1 atom types\n\n0 " << Lx << " xlo xhi\n0 0.03 ylo yhi\n"
+          << "0 0.2 zlo zhi\n\nAtoms\n\n";
+        for (std::size_t k = 0; k < s.size(); ++k)
+            d << k + 1 << " 1 " << 2 * s[k].r << " 2700 " << s[k].x.x << " " << s[k].x.y << " "
+              << s[k].x.z << "\n";
+        std::ifstream src(in);
+        std::stringstream text;
+        text << src.rdbuf();
+        std::string t = text.str();
+        const std::string from = "xplane 0.03", to = "xplane " + std::to_string(Lx);
+        const auto at = t.find(from);
+        if (at == std::string::npos) return 0;
+        t.replace(at, from.size(), to);
+        in = dir + "/in.liggghts";
+        std::ofstream(in) << t;
+    }
+    const std::string log = dir + "/log.liggghts";
     const std::string screen = dir + "/screen.txt", steps = std::to_string(o.steps);
     const pid_t pid = fork();
     if (pid == 0)
@@ -228,14 +269,14 @@ int main(int argc, char** argv)
     std::printf("thermalDEM peak memory MB: %.1f\n", peakMB(RUSAGE_SELF));
     std::fflush(stdout);
 
-    if (!o.liggghts || o.particles > 0) return 0;
+    if (!o.liggghts) return 0;
     if (std::system("command -v liggghts > /dev/null 2>&1") != 0)
     {
         std::printf("liggghts not on PATH: no comparison\n");
         return 0;
     }
     double peak = 0;
-    const double ls = runLiggghts(o, peak);
+    const double ls = runLiggghts(o, s, Lx, peak);
     if (ls <= 0) return 1;
     const double lrate = n * o.steps / ls;
     std::printf("LIGGGHTS loop time: %.3f s\n", ls);
