@@ -8,7 +8,7 @@
 
 namespace thermalDEM {
 
-bool NeighbourList::needsRebuild(const Particles& p) const
+bool NeighbourList::needsRebuild(const Particles& p, std::size_t from) const
 {
     if (xBuild_.size() != p.size()) return true;
     const double lim = 0.25 * skin * skin;      // (skin/2)^2
@@ -16,8 +16,13 @@ bool NeighbourList::needsRebuild(const Particles& p) const
     const Vec3* x = p.x.data();
     const Vec3* x0 = xBuild_.data();
     bool move = false;
-    for (std::size_t i = 0; i < n; ++i) move |= norm2(x[i] - x0[i]) > lim;
+    for (std::size_t i = from; i < n; ++i) move |= norm2(x[i] - x0[i]) > lim;
     return move;
+}
+
+const Vec3* NeighbourList::buildPositions(const Particles& p) const
+{
+    return xBuild_.size() == p.size() ? xBuild_.data() : nullptr;
 }
 
 namespace {

@@ -51,8 +51,12 @@ public:
     // Rebuild from the particle positions, keeping the history of pairs still listed.
     void rebuild(const Particles& p, double skin, bool withRolling);
 
-    // True when some particle moved more than skin/2 since the last build (or none was made).
-    bool needsRebuild(const Particles& p) const;
+    // True when some particle (index >= from) moved more than skin/2 since the last build, or
+    // the number of particles changed, or no build was made.
+    bool needsRebuild(const Particles& p, std::size_t from = 0) const;
+
+    // Positions at the last build, or nullptr if they do not match p (no build, size changed).
+    const Vec3* buildPositions(const Particles& p) const;
 
     // Particle indices in cell order (z, y, x) from the last build, for spatial sorting.
     const std::vector<std::uint32_t>& cellOrder() const { return sorted_; }

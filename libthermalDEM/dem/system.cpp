@@ -544,14 +544,12 @@ template<bool Uniform, bool Rolling, bool Budget, bool Advance>
 void System::pairBatch(double dt)
 {
     const std::size_t nc = batch_.n;
-    const int nm = mats_.size();
     // Vec3 arrays seen as flat doubles (3 per particle): gathers the vectoriser understands
     const double* x = &p_.x.data()->x;
     const double* v = &p_.v.data()->x;
     const double* w = &p_.omega.data()->x;
     const double* rad = p_.radius.data();
     const double* mass = p_.mass.data();
-    const int* mat = p_.material.data();
     const double* T = p_.T.data();
     double* shear = &nl_.shear.data()->x;
     double* vn0 = nl_.vn0.data();
@@ -830,75 +828,73 @@ void System::triangleForces(double dtHist)
     }
 }
 
-void System::kick(double h)
+// Half kick of particle i: v += h (f/m + g), drag exactly; omega += h torque/I.
+inline void System::kickOne(std::size_t i, double h)
 {
-    const std::size_t n = p_.nOwned;
     const Vec3 g = set_.gravity;
-    for (std::size_t i = 0; i < n; ++i)
+    const double im = p_.invMass[i];
+    const Vec3 a = im * p_.f[i] + g;
+    const double b = p_.beta[i];
+    if (b == 0)
     {
-        const double im = p_.invMass[i];
-        const Vec3 a = im * p_.f[i] + g;
-        const double b = p_.beta[i];
-        if (b == 0)
-        {
-            p_.v[i] += h * a;
-        }
-        else
-        {
-            // dv/dt = a + k (u_f - v), k = beta/m, integrated exactly over h with a frozen.
-            const double k = b * im;
-            const Vec3 dv = (h * relaxWeight(k * h)) * (a + k * (p_.uFluid[i] - p_.v[i]));
-            p_.v[i] += dv;
-            p_.fluidImpulse[i] += p_.mass[i] * dv - h * (p_.f[i] + p_.mass[i] * g);
-        }
-        p_.omega[i] += (h * p_.invInertia[i]) * p_.torque[i];
+        p_.v[i] += h * a;
     }
+    else
+    {
+        // dv/dt = a + k (u_f - v), k = beta/m, integrated exactly over h with a frozen.
+        const double k = b * im;
+        const Vec3 dv = (h * relaxWeight(k * h)) * (a + k * (p_.uFluid[i] - p_.v[i]));
+        p_.v[i] += dv;
+        p_.fluidImpulse[i] += p_.mass[i] * dv - h * (p_.f[i] + p_.mass[i] * g);
+    }
+    p_.omega[i] += (h * p_.invInertia[i]) * p_.torque[i];
 }
 
-void System::drift(double dt)
+// Temperature of particle i over dt with the heat rate Q of this step.
+inline void System::heatOne(std::size_t i, double dt)
 {
-    const std::size_t n = p_.nOwned;
-    for (std::size_t i = 0; i < n; ++i) p_.x[i] += dt * p_.v[i];
-}
-
-void System::advanceTemperature(double dt)
-{
-    const std::size_t n = p_.nOwned;
     if (tint_ == TemperatureIntegrator::explicitEuler)
     {
         // seed eq. 14: T += dt/(m c) (sum H (T_j - T_i) + hS (T_f - T_i) + other heat rates)
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            const double qc = p_.hS[i] * (p_.TFluid[i] - p_.T[i]);
-            p_.T[i] += dt * p_.invHeatCapacity[i] * (p_.Q[i] + qc);
-            p_.fluidHeat[i] += dt * qc;
-        }
+        const double qc = p_.hS[i] * (p_.TFluid[i] - p_.T[i]);
+        p_.T[i] += dt * p_.invHeatCapacity[i] * (p_.Q[i] + qc);
+        p_.fluidHeat[i] += dt * qc;
     }
     else
     {
         // m c dT/dt = Q + hS (T_f - T): exact for the linear convective relaxation, Q frozen.
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            const double ic = p_.invHeatCapacity[i];
-            const double gr = p_.hS[i] * ic;
-            const double dT = dt * relaxWeight(gr * dt) * (p_.Q[i] * ic + gr * (p_.TFluid[i] - p_.T[i]));
-            p_.T[i] += dT;
-            p_.fluidHeat[i] += dT / ic - dt * p_.Q[i];
-        }
+        const double ic = p_.invHeatCapacity[i];
+        const double gr = p_.hS[i] * ic;
+        const double dT = dt * relaxWeight(gr * dt) * (p_.Q[i] * ic + gr * (p_.TFluid[i] - p_.T[i]));
+        p_.T[i] += dT;
+        p_.fluidHeat[i] += dT / ic - dt * p_.Q[i];
     }
 }
 
 void System::step()
 {
     if (!initialised_) initialise();
-    const double dt = set_.dt;
-    kick(0.5 * dt);
-    drift(dt);
+    const double dt = set_.dt, h = 0.5 * dt;
+    const std::size_t n = p_.nOwned;
+    // First half kick and drift in one pass, with the skin check of the owned particles.
+    const Vec3* xb = nl_.buildPositions(p_);
+    const double lim = 0.25 * set_.skin * set_.skin;        // (skin/2)^2
+    bool moved = xb == nullptr;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        kickOne(i, h);
+        p_.x[i] += dt * p_.v[i];
+        if (xb) moved |= norm2(p_.x[i] - xb[i]) > lim;
+    }
     if (set_.afterDrift) set_.afterDrift();
-    if (nl_.needsRebuild(p_)) rebuildLists();
+    if (moved || nl_.needsRebuild(p_, n)) rebuildLists();   // ghosts checked here
     computeForces(dt);
-    kick(0.5 * dt);
-    advanceTemperature(dt);
+    // Second half kick and the temperatures in one pass.
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        kickOne(i, h);
+        heatOne(i, dt);
+    }
     time_ += dt;
     ++steps_;
 }

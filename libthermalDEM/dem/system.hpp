@@ -241,9 +241,8 @@ private:
     void scatterContacts(double dtHist);
     void planeForces(double dtHistory);
     void triangleForces(double dtHistory);
-    void kick(double h);
-    void drift(double dt);
-    void advanceTemperature(double dt);
+    void kickOne(std::size_t i, double h);
+    void heatOne(std::size_t i, double dt);
     void log(const std::string& s) const;
 };
 
