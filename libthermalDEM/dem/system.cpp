@@ -413,13 +413,14 @@ void System::rebuildWallLists()
     });
 }
 
-void System::computeForces(double dtHist)
+void System::computeForces(double dtHist, std::size_t from)
 {
     const std::size_t n = p_.size();
     // Sum of conductances per particle, for the stability report only: kept at set-up.
     trackConductance_ = dtHist == 0;
     if (trackConductance_) sumH_.assign(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i)
+    // f = fExt, torque = 0, Q = qExt; step() has done this for the owned ones (from = nOwned)
+    for (std::size_t i = from; i < n; ++i)
     {
         p_.f[i] = p_.fExt[i];
         p_.torque[i] = Vec3{};
@@ -885,10 +886,14 @@ void System::step()
         kickOne(i, h);
         p_.x[i] += dt * p_.v[i];
         if (xb) moved |= norm2(p_.x[i] - xb[i]) > lim;
+        // the old forces are used up: start this step's sums
+        p_.f[i] = p_.fExt[i];
+        p_.torque[i] = Vec3{};
+        p_.Q[i] = p_.qExt[i];
     }
     if (set_.afterDrift) set_.afterDrift();
     if (moved || nl_.needsRebuild(p_, n)) rebuildLists();   // ghosts checked here
-    computeForces(dt);
+    computeForces(dt, n);
     // Second half kick and the temperatures in one pass.
     for (std::size_t i = 0; i < n; ++i)
     {

@@ -234,7 +234,7 @@ private:
     void assessStability();
     void rebuildLists();
     void rebuildWallLists();
-    void computeForces(double dtHistory);
+    void computeForces(double dtHistory, std::size_t from = 0);
     void pairForces(double dtHistory);
     void collectContacts(std::size_t e0, std::size_t e1);
     template<bool Uniform, bool Rolling, bool Budget, bool Advance> void pairBatch(double dt);
