@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""Table and plots of the heat-transfer-coefficient sweep (the seed's Figs. 5 and 6).
+
+For each run (one inlet velocity): the mean particle h, the mean particle void fraction
+(bed.dat 'porosity') and the mean Re_p, averaged over t >= --from; the bed porosity from the
+bed height (1 - N V_p / (W t H), H = mean height of the 20 highest centres + r); the
+equilibrium voidage of a homogeneous bed with the same drag law (Brown-Lawler, chi 4.75, model
+A: F_D = eps (rho_p - rho_f) V_p g), computed here by bisection, independently of the library;
+Richardson-Zaki's (n = 2.484, U_t = 0.2272 m/s); and the paper's values. Writes sweep.csv,
+h_vs_porosity.png, h_vs_Re.png.
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, '..', '..', 'tests', 'cases', 'python'))
+import foamio
+
+d, rho_p, rho_f, nu, g = 1.5e-3, 2700.0, 1000.0, 1e-6, 9.81
+W, thick, N = 0.051, 0.0015, 2244
+paper = {0.08: (0.75, 2300.0), 0.12: (0.85, 4200.0), 0.16: (0.92, 6092.0)}
+
+
+def brown_lawler_cd(Re):
+    return 24 / Re * (1 + 0.150 * Re ** 0.681) + 0.407 / (1 + 8710 / Re)
+
+
+def equilibrium_voidage(U, chi=4.75):
+    """eps with drag (seed eqs. 7-8, superficial slip U, u_f = U/eps) = eps (rho_p-rho_f) V g."""
+    V = math.pi / 6 * d ** 3
+
+    def residual(eps):
+        Re = U * d / nu
+        F = brown_lawler_cd(Re) / 8 * math.pi * rho_f * d ** 2 * U ** 2 * eps ** (-chi)
+        return F - eps * (rho_p - rho_f) * V * g
+    lo, hi = 0.3, 1.0
+    if residual(hi) > 0:
+        return 1.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if residual(mid) > 0:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def richardson_zaki(U, Ut=0.2272, n=2.484):
+    return min(1.0, (U / Ut) ** (1 / n))
+
+
+ap = argparse.ArgumentParser()
+ap.add_argument('--from', dest='t0', type=float, default=0.0)
+ap.add_argument('runs', nargs='+')
+args = ap.parse_args()
+rows = []
+for run in args.runs:
+    U = float(os.path.basename(run.rstrip('/'))[1:])
+    bed = foamio.read_bed(run)
+    k = [i for i, t in enumerate(bed['time']) if t >= args.t0]
+    mean = lambda c: sum(bed[c][i] for i in k) / len(k)
+    last = foamio.time_dirs(run)[-1]
+    x = foamio.read_list(os.path.join(run, last, 'lagrangian', 'thermalDEMCloud', 'position'))
+    top = sorted(p[1] for p in x)[-20:]
+    H = sum(top) / len(top) + d / 2
+    eps_height = 1 - len(x) * math.pi / 6 * d ** 3 / (W * thick * H)
+    rows.append(dict(U=U, t_from=args.t0, t_end=bed['time'][-1], h=mean('h_mean'),
+                     porosity=mean('porosity'), Re=mean('Re_mean'), bed_height=H,
+                     porosity_height=eps_height, eps_equilibrium=equilibrium_voidage(U),
+                     eps_RZ=richardson_zaki(U), particles=len(x),
+                     paper_porosity=paper.get(U, (float('nan'),))[0],
+                     paper_h=paper.get(U, (0, float('nan')))[1]))
+rows.sort(key=lambda r: r['U'])
+with open(os.path.join(here, 'sweep.csv'), 'w', newline='') as f:
+    w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+    w.writeheader()
+    w.writerows(rows)
+print('%6s %9s %9s %8s %9s %9s %9s %8s %9s %8s' % ('U', 'h', 'paper h', 'Re_p', 'eps_part',
+      'eps_bed', 'eps_eq', 'eps_RZ', 'paper eps', 'bed/eq'))
+for r in rows:
+    print('%6.3f %9.0f %9.0f %8.1f %9.4f %9.4f %9.4f %8.4f %9.2f %+7.1f%%' % (
+        r['U'], r['h'], r['paper_h'], r['Re'], r['porosity'], r['porosity_height'],
+        r['eps_equilibrium'], r['eps_RZ'], r['paper_porosity'],
+        100 * (r['porosity_height'] / r['eps_equilibrium'] - 1)))
+try:
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+except ImportError:
+    print('no matplotlib (apt-get install python3-matplotlib): no plots')
+    sys.exit(0)
+for xkey, xlabel, fname in (('porosity', 'bed porosity (mean particle void fraction)', 'h_vs_porosity.png'),
+                            ('Re', 'mean particle Reynolds number', 'h_vs_Re.png')):
+    fig, ax = plt.subplots(figsize=(5, 4))
+    ax.plot([r[xkey] for r in rows], [r['h'] for r in rows], 'o-', label='thermalDEMFoam (Gunn)')
+    if xkey == 'porosity':
+        ax.plot([v[0] for v in paper.values()], [v[1] for v in paper.values()], 's--',
+                label='seed paper (Fig. 5)')
+    for r in rows:
+        ax.annotate('%.3g m/s' % r['U'], (r[xkey], r['h']), textcoords='offset points', xytext=(4, 4),
+                    fontsize=7)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel('mean particle h [W/(m2 K)]')
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(here, fname), dpi=120)
+print('wrote sweep.csv, h_vs_porosity.png, h_vs_Re.png')
