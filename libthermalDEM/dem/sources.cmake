@@ -15,5 +15,11 @@ list(APPEND THERMALDEM_SOURCES
 # -fopenmp-simd: honour "#pragma omp simd" on the batched contact loop (no OpenMP runtime).
 # -mprefer-vector-width=256: the contact loop is gather-bound; 4-wide gathers measured ~10 %
 # faster than 8-wide ones on the AMD EPYC (Zen 4) development machine. Harmless elsewhere.
+include(CheckCXXCompilerFlag)
+set(THERMALDEM_DEM_FAST_OPTIONS -fno-math-errno -fopenmp-simd)
+check_cxx_compiler_flag(-mprefer-vector-width=256 THERMALDEM_HAS_PREFER_VECTOR_WIDTH)
+if(THERMALDEM_HAS_PREFER_VECTOR_WIDTH)
+    list(APPEND THERMALDEM_DEM_FAST_OPTIONS -mprefer-vector-width=256)
+endif()
 set_source_files_properties(dem/system.cpp dem/neighbour.cpp PROPERTIES
-    COMPILE_OPTIONS "-fno-math-errno;-fopenmp-simd;-mprefer-vector-width=256")
+    COMPILE_OPTIONS "${THERMALDEM_DEM_FAST_OPTIONS}")
