@@ -329,7 +329,9 @@ inline double dragReference(const DragCase& c, double v, double t)
 {
     const double m = dragMass(c);
     auto a = [&](double u) { return -c.g - dragBeta(c, std::abs(u)) / m * u; };
-    const double h0 = m / dragBeta(c, terminalSpeed(c)) / 400;
+    const double tau = m / dragBeta(c, terminalSpeed(c)), h0 = tau / 400;
+    // past 50 relaxation times from any start the speed is terminal to round-off (e^-50)
+    if (t > 50 * tau) return dragReference(c, v, 50 * tau);
     const long n = std::max(1L, long(std::ceil(t / h0)));
     const double h = t / n;
     for (long k = 0; k < n; ++k)
@@ -341,50 +343,86 @@ inline double dragReference(const DragCase& c, double v, double t)
     return v;
 }
 
-// Fall from rest for max(60 steps, 15 relaxation times) at dt = ratio * limit; beta from the
-// law at the current slip before every step. method "explicit": fExt = beta (0 - v), "exact":
-// the beta/uFluid hook. stable: |v - v_t| at the end below v_t (its start value); oscillates:
-// |v| passed v_t; error: max over steps of |v - v_reference| / v_t.
-inline Sample dragRun(const DragCase& c, double ratio, const std::string& method,
-                      bool withError = true)
+// d ln beta / d ln slip at the terminal slip (central difference): the drag force
+// beta(|v|) v is stiffer than beta alone by the factor 1 + this.
+inline double dragSlipExponent(const DragCase& c)
 {
-    const double limit = dragLimit(c), vt = terminalSpeed(c);
-    Sample r;
-    r.ratio = ratio;
-    r.dt = ratio * limit;
-    System sys = dragScene(c, r.dt);
+    const double vt = terminalSpeed(c), h = 1e-4;
+    return (std::log(dragBeta(c, vt * (1 + h))) - std::log(dragBeta(c, vt * (1 - h))))
+         / (std::log1p(h) - std::log1p(-h));
+}
+
+// One fall at dt, speed v0 (negative: down) at the start, n steps; beta from the law at the
+// current slip before every step. explicit: fExt = beta (0 - v); otherwise the beta/uFluid hook.
+// Calls seen(k, v) after step k; stops early if the speed leaves 1e3 v_t or is not finite
+// (returns false then).
+inline bool dragFall(const DragCase& c, double dt, bool explicitDrag, double v0, long n,
+                     const std::function<void(long, double)>& seen)
+{
+    const double vt = terminalSpeed(c);
+    System sys = dragScene(c, dt);
     auto& p = sys.particles();
-    const bool explicitDrag = method == "explicit";
+    p.v[0] = {0, 0, v0};
     auto setDrag = [&]()
     {
-        const double slip = std::abs(p.v[0].z);
-        const double beta = dragBeta(c, slip);
+        const double beta = dragBeta(c, std::abs(p.v[0].z));
         if (explicitDrag) p.fExt[0] = {0, 0, -beta * p.v[0].z};
         else { p.beta[0] = beta; p.uFluid[0] = {0, 0, 0}; }
     };
-    setDrag();
+    setDrag();              // before initialise: the first half kick uses these forces
     sys.initialise();
-    const long n = std::max(60L, long(std::ceil(15 * limit / r.dt)));
-    double vRef = 0;
-    bool blown = false;
     for (long k = 1; k <= n; ++k)
     {
         setDrag();
         sys.step();
         const double v = p.v[0].z;
-        if (!std::isfinite(v) || std::abs(v) > 1e3 * vt) { blown = true; break; }
+        if (!std::isfinite(v) || std::abs(v) > 1e3 * vt) return false;
+        seen(k, v);
+    }
+    return true;
+}
+
+// At dt = ratio * limit, method "explicit" (the caller puts beta (u_f - v) into fExt every
+// step) or "exact" (the library's beta/uFluid hook):
+//   stable     a perturbation of 1e-4 v_t about the terminal speed has decayed after 400 steps
+//              (the larger |v - v_t| of the last two steps below the initial one: a period-2
+//              oscillation counts at its peak), and the fall from rest did not blow up;
+//   oscillates the fall from rest passed v_t;
+//   error      max over the fall from rest (max(60 steps, 15 m/beta)) of |v - v_ref| / v_t.
+inline Sample dragRun(const DragCase& c, double ratio, const std::string& method,
+                      bool withError = true)
+{
+    const double limit = dragLimit(c), vt = terminalSpeed(c);
+    const bool explicitDrag = method == "explicit";
+    Sample r;
+    r.ratio = ratio;
+    r.dt = ratio * limit;
+    // fall from rest
+    double vRef = 0;
+    const long n = std::max(60L, long(std::ceil(15 * limit / r.dt)));
+    const bool finite = dragFall(c, r.dt, explicitDrag, 0.0, n, [&](long, double v)
+    {
         if (withError)
         {
             vRef = dragReference(c, vRef, r.dt);
             r.error = std::max(r.error, std::abs(v - vRef) / vt);
         }
         if (-v > vt * (1 + 1e-9)) r.oscillates = true;
-    }
-    const double dev = std::abs(p.v[0].z + vt);
-    r.stable = !blown && dev < vt;
-    if (blown) r.error = std::numeric_limits<double>::infinity();
-    if (!r.stable) r.note = blown ? "diverged" : "grows";
-    else if (r.oscillates) r.note = "overshoots v_t";
+    });
+    // small perturbation about the terminal speed
+    const double d0 = 1e-4 * vt;
+    const long m = 400;
+    double last = 0;
+    const bool finite2 = dragFall(c, r.dt, explicitDrag, -vt - d0, m, [&](long k, double v)
+    {
+        if (k >= m - 1) last = std::max(last, std::abs(v + vt));
+    });
+    const bool decays = finite2 && last < d0;
+    r.stable = finite && decays;
+    if (!finite) r.error = std::numeric_limits<double>::infinity();
+    if (!decays) r.note = "perturbation grows";
+    if (!finite) r.note += std::string(r.note.empty() ? "" : "; ") + "fall from rest diverged";
+    if (r.stable && r.oscillates) r.note = "overshoots v_t";
     return r;
 }
 

@@ -125,10 +125,12 @@ TEST(StabilityMap, exponentialTemperatureStableFarBeyond)
 }
 
 // 100 um glass falling in air (Re_p 3.7 at the terminal speed 0.554 m/s), Brown-Lawler beta at
-// the current slip. Drag put into fExt from the current velocity every step: velocity Verlet
-// then sees a force lagging half a step, and the fall to the terminal speed grows instead of
-// settling beyond ~1.8 m/beta (the linear analysis gives 2 m/beta for a constant beta; beta
-// growing with the slip makes the drag stiffer than m/beta says).
+// the current slip before every step. Drag put into fExt from the current velocity: velocity
+// Verlet's first half kick then uses the force of the step before, and a perturbation of the
+// terminal speed obeys w' = w - (K/2)(w + w_prev), K = (1 + s) beta dt/m with
+// s = d ln beta/d ln slip (the drag force beta(|v|) v is stiffer than beta by 1 + s); its roots
+// reach |lambda| = 1 at K = 2, so the observed limit is 2/(1 + s) m/beta = 1.69 m/beta, within the
+// factor 2 of the advisor's m/beta, and equal to the analysis to the bisection's tolerance.
 TEST(StabilityMap, explicitDragFailsNearTheRelaxationTime)
 {
     DragCase c;
@@ -138,11 +140,13 @@ TEST(StabilityMap, explicitDragFailsNearTheRelaxationTime)
         [&](double q) { return !dragRun(c, q, "explicit", false).stable; }, 0.1, 64, 8, bisectTol);
     RecordProperty("failureRatio", std::to_string(f));
     expectWithinFactor2(f, "explicit drag");
+    EXPECT_NEAR(f * (1 + dragSlipExponent(c)) / 2, 1, exactTol);
 }
 
 // The library's beta/uFluid hook (exponential update, beta frozen over a step) stays stable at
-// 10x, 100x and 1000x m/beta: the speed settles on the terminal speed to 1e-9 (the lagged beta
-// is a contraction, slope ~0.2 per step, so 60 steps converge to round-off).
+// 10x, 100x and 1000x m/beta: a perturbation decays and the fall from rest settles on the
+// terminal speed to 1e-9 (at dt >> m/beta the update is v' = -m g/beta(|v|), whose slope at v_t
+// is s = 0.18 < 1: a contraction, 60 steps reach round-off).
 TEST(StabilityMap, exactDragStableFarBeyond)
 {
     DragCase c;
