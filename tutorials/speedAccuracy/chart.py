@@ -58,11 +58,13 @@ def theta(c, grid):
     return (np.interp(grid, c[:, 0], c[:, 1]) - T0) / (TIN - T0)
 
 
-def pareto(points):
-    """Indices of the points (cost, err) no other point beats in both."""
+def pareto(points, tol=1.05):
+    """Indices of the points (cost, err) no other point beats: at least as good in both (within
+    the factor tol, 5 %: CPU times and errors closer than that are not told apart) and better
+    than that in one."""
     idx = []
     for i, (c, e) in enumerate(points):
-        if not any((c2 <= c and e2 <= e) and (c2 < c or e2 < e)
+        if not any((c2 <= c * tol and e2 <= e * tol) and (c2 * tol < c or e2 * tol < e)
                    for j, (c2, e2) in enumerate(points) if j != i):
             idx.append(i)
     return sorted(idx, key=lambda i: points[i][0])
@@ -77,6 +79,8 @@ def main():
     metas = []
     for m in sorted(glob.glob(os.path.join(resd, "*", "meta.json"))):
         meta = json.load(open(m))
+        if meta.get("placeholder"):         # a variant skipped (see sweep.py / README)
+            continue
         meta["dir"] = os.path.dirname(m)
         metas.append(meta)
     ref = next((m for m in metas if m["name"] == "reference" and m["ok"]), None)
@@ -95,6 +99,13 @@ def main():
                    end=m["end"], ok=m["ok"], cpu=m["cpu"], clock=m["clock"],
                    phaseTotal=m["phaseTotal"], DEMshare=(m["phases"].get("DEM", 0) /
                                                          m["phaseTotal"]) if m["phaseTotal"] else None)
+        if not m["ok"]:
+            bed = load(os.path.join(m["dir"], "bed.dat"))
+            msg = [l.strip() for l in m.get("error", "").splitlines() if l.strip()
+                   and not l.startswith("-->") and "FOAM" not in l and "Time =" not in l
+                   and "stopping" not in l]
+            row["note"] = "stopped at t = %s s: %s" % (bed[-1, 0] if bed is not None else 0,
+                                                      msg[0] if msg else "?")
         if m["ok"] and m["end"] == end:
             c = curves(m["dir"])
             for k in ["Tp", "bedExit", "monitor", "outlet"]:
@@ -110,12 +121,26 @@ def main():
     keys = ["name", "group", "softening", "E", "conductionCorrection", "cellVoidFraction",
             "deltaT", "demDeltaT", "N", "advisorLimit", "mesh", "end", "ok", "cpu", "clock",
             "phaseTotal", "DEMshare", "err", "err_Tp", "err_bedExit", "err_monitor",
-            "err_outlet", "theta_Tp_end", "theta_bedExit_end", "pareto"]
+            "err_outlet", "theta_Tp_end", "theta_bedExit_end", "pareto_Tp", "pareto_bedExit", "note"]
     var = [r for r in rows if r["group"] not in ("reference", "noise") and r.get("err") is not None]
-    noise = next((r for r in rows if r["group"] == "noise" and r.get("err") is not None), None)
-    front = [var[i]["name"] for i in pareto([(r["cpu"], r["err"]) for r in var])]
-    for r in rows:
-        r["pareto"] = "yes" if r["name"] in front else ""
+    # the noise floor: the distance between the flagship and its twin with a 0.5 % shorter DEM
+    # step (flagship_N201), two equally good runs that part because the bed is chaotic
+    noise = None
+    mf = next((m for m in metas if m["name"] == "flagship" and m["ok"]), None)
+    mn = next((m for m in metas if m["group"] == "noise" and m["ok"]), None)
+    if mf and mn:
+        cf, cn = curves(mf["dir"]), curves(mn["dir"])
+        noise = dict(name="%s vs flagship" % mn["name"])
+        for k in ["Tp", "bedExit", "monitor", "outlet"]:
+            noise["err_" + k] = float(np.sqrt(np.mean((theta(cn[k], grid) - theta(cf[k], grid)) ** 2)))
+        noise["err"] = max(noise["err_Tp"], noise["err_bedExit"])
+        rows.append(dict(name="noiseFloor", group="noise", ok=True, cpu=None, clock=None,
+                         note="RMS difference flagship_N201 - flagship (not vs the reference)",
+                         **{k: v for k, v in noise.items() if k.startswith("err")}))
+    for key in ["err_Tp", "err_bedExit"]:
+        front = [var[i]["name"] for i in pareto([(r["cpu"], r[key]) for r in var])]
+        for r in rows:
+            r["pareto_" + key[4:]] = "yes" if r["name"] in front else ""
     csvPath = os.path.join(a.out, "speedAccuracy.csv")
     with open(csvPath, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
@@ -130,10 +155,9 @@ def main():
               "E/ZhouYuZulli": ("s", "tab:blue"), "E/Morris": ("^", "tab:green"),
               "coupling N": ("D", "tab:purple"), "void fraction": ("P", "tab:orange"),
               "mesh": ("X", "tab:brown")}
-    fig, axs = plt.subplots(1, 3, figsize=(18, 6))
-    for ax, key, title in [(axs[0], "err", "max(particle, bed-exit fluid)"),
-                           (axs[1], "err_Tp", "mean particle temperature"),
-                           (axs[2], "err_bedExit", "fluid T leaving the bed (y = 0.1215 m)")]:
+    fig, axs = plt.subplots(1, 2, figsize=(15, 6.5))
+    for ax, key, title in [(axs[0], "err_Tp", "mean particle temperature (bed.dat Tp_mean)"),
+                           (axs[1], "err_bedExit", "fluid T leaving the bed (plane y = 0.1215 m)")]:
         for g in groups:
             pts = [r for r in var if r["group"] == g]
             mk, col = marker.get(g, ("v", "grey"))
@@ -178,12 +202,14 @@ def main():
     fig.savefig(os.path.join(a.out, "curves.png"), dpi=70)
 
     print("%-24s %-14s %8s %8s %9s %9s %9s %s" % ("variant", "group", "cpu[s]", "clock[s]",
-                                                   "err", "err_Tp", "err_exit", "pareto"))
+                                                   "err", "err_Tp", "err_exit", "pareto Tp/exit"))
     for r in rows:
         f = lambda x: "%9.2e" % x if isinstance(x, float) else "%9s" % "-"
         print("%-24s %-14s %8.0f %8.0f %s %s %s %s" % (r["name"], r["group"], r["cpu"] or 0,
               r["clock"] or 0, f(r.get("err")), f(r.get("err_Tp")), f(r.get("err_bedExit")),
-              r["pareto"]))
+              "%s/%s" % (r.get("pareto_Tp", ""), r.get("pareto_bedExit", ""))))
+        if r.get("note"):
+            print("    " + r["note"])
     print("chart.py: wrote %s, speedAccuracy.png, curves.png" % csvPath)
 
 

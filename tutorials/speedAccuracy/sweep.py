@@ -56,9 +56,13 @@ def variants(which):
             v.append(V("E%.0fx_%s" % (EREAL / E, corr), "E/" + corr, E=E, corr=corr,
                        demDeltaT=None))
         if E == 6.9e6:
+            # centre on the flagship mesh stops at t = 0 (a cell of 3 mm x 3 mm x d holds up
+            # to 7 particle volumes: alpha 0.08 < alphaMin), so it is compared on the coarse
+            # mesh, against divided on that mesh (mesh9x125)
             v.append(V("centre", "void fraction", cvf="centre"))
             v.append(V("dt2e-3", "coupling N", dt=2e-3))
             v.append(V("mesh9x125", "mesh", mesh=(9, 125)))
+            v.append(V("centre_mesh9x125", "void fraction", cvf="centre", mesh=(9, 125)))
     # coupling interval N = deltaT/demDeltaT at the flagship's E (demDeltaT ~5e-6 s)
     v.append(V("dt5e-4", "coupling N", dt=5e-4))
     v.append(V("mesh25x375", "mesh", mesh=(25, 375)))
