@@ -121,7 +121,8 @@ double peakMB(int who)
 // Runs LIGGGHTS on the scene, returns its loop seconds for the timed run (0: failed).
 // For the scene as given it reads the copied files; for a resized scene (--particles) it
 // writes the same spheres and box into a data file and input of its own.
-double runLiggghts(const Options& o, const std::vector<Sphere>& s, double Lx, double& peak)
+double runLiggghts(const Options& o, const std::vector<Sphere>& s, double Lx, double& peak,
+                   double& cpu)
 {
     char tmpl[] = "/tmp/settledBedXXXXXX";
     if (!mkdtemp(tmpl)) return 0;
@@ -170,6 +171,7 @@ double runLiggghts(const Options& o, const std::vector<Sphere>& s, double Lx, do
     rusage u{};
     wait4(pid, &status, 0, &u);
     peak = u.ru_maxrss / 1024.0;
+    cpu = u.ru_utime.tv_sec + 1e-6 * u.ru_utime.tv_usec + u.ru_stime.tv_sec + 1e-6 * u.ru_stime.tv_usec;
     // The last "Loop time of S on P procs for N steps" line is the timed run.
     std::ifstream lg(log);
     std::string line;
@@ -275,13 +277,18 @@ int main(int argc, char** argv)
         std::printf("liggghts not on PATH: no comparison\n");
         return 0;
     }
-    double peak = 0;
-    const double ls = runLiggghts(o, s, Lx, peak);
+    double peak = 0, lcpu = 0;
+    const double ls = runLiggghts(o, s, Lx, peak, lcpu);
     if (ls <= 0) return 1;
     const double lrate = n * o.steps / ls;
     std::printf("LIGGGHTS loop time: %.3f s\n", ls);
     std::printf("LIGGGHTS particle-steps/s: %.4g\n", lrate);
     std::printf("LIGGGHTS peak memory MB: %.1f\n", peak);
     std::printf("ratio: %.3g\n", rate / lrate);
+    // On a loaded machine wall times mostly measure the scheduler; CPU seconds are a second
+    // opinion. LIGGGHTS' include its start-up and the untimed run 0 (about 1 s), which
+    // favours thermalDEM: read this ratio as an upper estimate for short runs.
+    std::printf("cpu seconds: thermalDEM steps %.3f, LIGGGHTS whole process %.3f, cpu ratio: %.3g\n",
+                cpu, lcpu, lcpu / cpu);
     return 0;
 }
