@@ -36,6 +36,7 @@ struct Sample
     bool oscillates = false;// relaxations only: the state crossed its equilibrium
     double error = 0;       // the experiment's error measure [-]
     double change = 0;      // contact only: KE after / KE before - 1, signed [-]
+    bool detected = false;  // contact only: the library's energy-gain detection fired
     std::string note;       // why it was classed unstable
 };
 
@@ -167,7 +168,8 @@ inline Sample contactRun(const ContactCase& c, double dt, double phase)
     if (passed) { r.stable = false; r.note = "tunnelled"; }
     else if (!touched) { r.stable = false; r.note = "missed"; }
     else if (!(overlap() < 0 && separating())) { r.stable = false; r.note = "not released"; }
-    else if (sys.diagnostics().energyGainContacts > 0) { r.stable = false; r.note = "energy gain detected"; }
+    r.detected = sys.diagnostics().energyGainContacts > 0;
+    if (r.stable && r.detected) { r.stable = false; r.note = "energy gain detected"; }
     if (r.error > c.energyTolerance)
     {
         if (r.stable) r.note = "energy error";
@@ -187,6 +189,7 @@ inline Sample contactWorst(const ContactCase& c, double dt, int phases = 8)
         const Sample s = contactRun(c, dt, (k + 0.5) / phases);
         if (!(s.error <= worst.error)) { worst.error = s.error; worst.change = s.change; }
         if (!s.stable && worst.stable) { worst.stable = false; worst.note = s.note; }
+        worst.detected |= s.detected;
     }
     return worst;
 }
@@ -400,11 +403,12 @@ inline Sample dragRun(const DragCase& c, double ratio, const std::string& method
     // fall from rest
     double vRef = 0;
     const long n = std::max(60L, long(std::ceil(15 * limit / r.dt)));
-    const bool finite = dragFall(c, r.dt, explicitDrag, 0.0, n, [&](long, double v)
+    const bool finite = dragFall(c, r.dt, explicitDrag, 0.0, n, [&](long k, double v)
     {
         if (withError)
         {
-            vRef = dragReference(c, vRef, r.dt);
+            // past 50 relaxation times the reference is terminal to round-off (e^-50)
+            vRef = (k - 1) * r.dt > 50 * limit ? -vt : dragReference(c, vRef, r.dt);
             r.error = std::max(r.error, std::abs(v - vRef) / vt);
         }
         if (-v > vt * (1 + 1e-9)) r.oscillates = true;
