@@ -47,3 +47,12 @@ foreach(tutorial singleParticleHeating packedBedSchumann contactConduction)
     thermalDEM_add_case_test(tutorial.${tutorial}
         COMMAND ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}/Allrun ${work}/tutorial.${tutorial})
 endforeach()
+
+# particles decomposed with the mesh (issue 7): serial == 2 ranks (x) == 4 ranks (2 x 2,
+# oversubscribed) on a DEM-dominated bed after 1000 DEM steps; heatingBed 1 vs 2 ranks
+thermalDEM_add_case_test(parallelBed.dem2 PROCS 2
+    COMMAND ${cases}/parallelBed.sh dem 2 ${work}/parallelBed.dem2)
+thermalDEM_add_case_test(parallelBed.dem4 PROCS 2
+    COMMAND ${cases}/parallelBed.sh dem 4 ${work}/parallelBed.dem4)
+thermalDEM_add_case_test(parallelBed.heating PROCS 2
+    COMMAND ${cases}/parallelBed.sh heating ${work}/parallelBed.heating)

@@ -7,6 +7,7 @@
 #include "passiveParticleCloud.H"
 #include "labelIOField.H"
 #include "OFstream.H"
+#include "IFstream.H"
 
 #include <array>
 #include <fstream>
@@ -301,14 +302,26 @@ void Foam::thermalDEMCloud::buildSystem()
     s.maxImpactSpeed = d.getOrDefault<scalar>("maxImpactSpeed", 0);
     s.allowUnstableTimeStep = d.getOrDefault<bool>("allowUnstableTimeStep", false);
     s.log = [](const std::string& line) { Info<< "thermalDEM: " << line.c_str() << nl; };
+    if (Pstream::parRun())
+    {
+        // ghosts follow their owners every sub-step (coupling/thermalDEMCloudParallel.C)
+        s.afterDrift = [this]() { refreshGhosts(); };
+    }
 
     try
     {
         sys_.reset(new thermalDEM::System(mats, s));
         addWalls();
         addParticles();
+        const bool restart = restart_.valid();
+        if (Pstream::parRun())
+        {
+            setUpDomains();
+            exchangeGhosts();
+        }
         sys_->initialise();
         restoreRestartState();
+        if (Pstream::parRun() && restart) syncGhostHistory();
     }
     catch (const thermalDEM::InputError& err)
     {
@@ -384,9 +397,11 @@ void Foam::thermalDEMCloud::addWalls()
         }
 
         // The patch's faces, fan-triangulated from their first point
-        const pointField& pts = pp.localPoints();
+        pointField pts(pp.localPoints());
+        faceList faces(pp.localFaces());
+        if (Pstream::parRun()) gatherPatch(pp, pts, faces);
         for (const point& x : pts) w.vertices.push_back(toVec3(x));
-        for (const face& f : pp.localFaces())
+        for (const face& f : faces)
         {
             for (label k = 1; k + 1 < f.size(); ++k)
             {
@@ -439,7 +454,16 @@ void Foam::thermalDEMCloud::addParticles()
             restart_->f = vectorIOField(read("f"));
             restart_->torque = vectorIOField(read("torque"));
             restart_->Q = scalarIOField(read("Q"));
-            restart_->history = readContactHistory(cloudDir/"contactHistory");
+            // decomposePar does not split contactHistory: read the undecomposed case's
+            // (records of particles not owned here are ignored by the restore)
+            const fileName local = cloudDir/"contactHistory";
+            const fileName global = mesh_.time().globalPath()/mesh_.time().timeName()
+                /cloud::prefix/cloudName_/"contactHistory";
+            if (isFile(local)) restart_->history = readContactHistory(local);
+            else if (Pstream::parRun() && isFile(global))
+            {
+                restart_->history = readContactHistory(global);
+            }
         }
         Info<< "thermalDEM: restarting " << x.size() << " particles from " << cloudDir << nl;
     }
@@ -455,16 +479,40 @@ void Foam::thermalDEMCloud::addParticles()
     else
     {
         const word file = pd.get<word>("positionsFile");
-        vectorIOField pos
-        (
-            IOobject(file, mesh_.time().constant(), mesh_, IOobject::MUST_READ)
-        );
-        x = pos;
+        if (Pstream::parRun())
+        {
+            // the undecomposed case's constant/<file>: read whole, then each rank keeps the
+            // particles its cells hold (keepLocal below)
+            const fileName f = mesh_.time().globalPath()/mesh_.time().constant()/file;
+            IFstream is(f);
+            if (!is.good())
+            {
+                FatalIOErrorInFunction(pd) << "cannot read positionsFile " << f << nl
+                    << exit(FatalIOError);
+            }
+            IOobject hdr(file, mesh_.time().constant(), mesh_);
+            hdr.readHeader(is);
+            x = vectorField(is);
+        }
+        else
+        {
+            vectorIOField pos
+            (
+                IOobject(file, mesh_.time().constant(), mesh_, IOobject::MUST_READ)
+            );
+            x = pos;
+        }
         v.setSize(x.size(), Zero);
         omega.setSize(x.size(), Zero);
         d.setSize(x.size(), pd.get<scalar>("d"));
         T.setSize(x.size(), pd.get<scalar>("T"));
         id = identity(x.size());
+    }
+
+    if (Pstream::parRun() && !restart_.valid() && !(isFile(cloudDir/"positions")
+     || isFile(cloudDir/"coordinates")))
+    {
+        keepLocal(x, v, omega, d, T, id);
     }
 
     for (label i = 0; i < x.size(); ++i)
@@ -508,14 +556,41 @@ Foam::vectorField Foam::thermalDEMCloud::fillRegion(const dictionary& fd, scalar
     DynamicList<point> placed(n);
     const label maxTries = 1000*n;
     label tries = 0;
+    // In parallel a candidate is in the mesh when some rank's cells hold it: candidates are
+    // drawn in chunks and tested by every rank at once (the same sequence as in serial).
+    const label chunk = Pstream::parRun() ? 4096 : 1;
+    List<point> cand;
+    boolList inMesh;
+    label next = 0;
     while (placed.size() < n && tries++ < maxTries)
     {
-        const point p
+        if (Pstream::parRun() && next == cand.size())
+        {
+            cand.setSize(chunk);
+            inMesh.setSize(chunk);
+            forAll(cand, k)
+            {
+                const scalar a = uniform(), b = uniform(), c = uniform();
+                cand[k] = point
+                (
+                    lo.x() + (hi.x() - lo.x())*a,
+                    lo.y() + (hi.y() - lo.y())*b,
+                    lo.z() + (hi.z() - lo.z())*c
+                );
+                inMesh[k] = search_->findCell(cand[k], -1) >= 0;
+            }
+            Pstream::listCombineGather(inMesh, orEqOp<bool>());
+            Pstream::listCombineScatter(inMesh);
+            next = 0;
+        }
+        const bool par = Pstream::parRun();
+        const point p = par ? cand[next] : point
         (
             lo.x() + (hi.x() - lo.x())*uniform(),
             lo.y() + (hi.y() - lo.y())*uniform(),
             lo.z() + (hi.z() - lo.z())*uniform()
         );
+        const bool inside = par ? inMesh[next++] : true;
         const auto k = key(p);
         bool free = true;
         for (long a = -1; a <= 1 && free; ++a)
@@ -529,7 +604,7 @@ Foam::vectorField Foam::thermalDEMCloud::fillRegion(const dictionary& fd, scalar
                 if (magSqr(placed[j] - p) < sqr(2*r)) { free = false; break; }
             }
         }
-        if (!free || search_->findCell(p, -1) < 0) continue;
+        if (!free || !inside || (!par && search_->findCell(p, -1) < 0)) continue;
         grid[k].push_back(placed.size());
         placed.append(p);
     }
@@ -627,7 +702,12 @@ void Foam::thermalDEMCloud::voidFraction()
     eps_.assign(n, 1);
     if (revVoidFraction_)
     {
-        eps_ = revVoidFraction(spheres, REVSettings{revRadius_});
+        // over the owned particles and the ghosts (within the REV of owned ones)
+        std::vector<thermalDEM::exchange::Vector> all(centres);
+        for (std::size_t i = n; i < P.size(); ++i) all.push_back(toArray(P.x[i]));
+        eps_ = revVoidFraction(SphereSet(all.data(), P.radius.data(), P.size()),
+            REVSettings{revRadius_});
+        eps_.resize(n);
     }
     else
     {
@@ -793,6 +873,13 @@ void Foam::thermalDEMCloud::evolve(scalar dt)
 
     depositImpulses(dt);
     lastStepDeltaT_ = dt;
+    if (Pstream::parRun() && !frozen_)
+    {
+        clock_.start(phaseClock::DEM);
+        migrate();
+        exchangeGhosts();
+        clock_.stop();
+    }
     warnRadiation();
 }
 
@@ -873,7 +960,6 @@ Foam::thermalDEMCloud::bedStatistics Foam::thermalDEMCloud::statistics() const
     if (!active_) return s;
     const auto& P = sys_->particles();
     const std::size_t n = P.nOwned;
-    if (n == 0) return s;
     s.Tmin = GREAT;
     s.Tmax = -GREAT;
     s.porosity = 0;
@@ -887,11 +973,24 @@ Foam::thermalDEMCloud::bedStatistics Foam::thermalDEMCloud::statistics() const
         s.Re += Re_.size() == n ? Re_[i] : 0;
         s.storedHeat += P.T[i]/P.invHeatCapacity[i];
     }
-    s.Tmean /= n;
-    s.porosity /= n;
-    s.h /= n;
-    s.Re /= n;
     s.wallHeat = sys_->energy().wallHeat;
+    // sums over the ranks (each particle is owned by one)
+    const label nAll = returnReduce(label(n), sumOp<label>());
+    if (Pstream::parRun())
+    {
+        List<scalar> sums({s.Tmean, s.porosity, s.h, s.Re, s.storedHeat, s.wallHeat});
+        Pstream::listCombineGather(sums, plusEqOp<scalar>());
+        Pstream::listCombineScatter(sums);
+        s.Tmean = sums[0]; s.porosity = sums[1]; s.h = sums[2]; s.Re = sums[3];
+        s.storedHeat = sums[4]; s.wallHeat = sums[5];
+        reduce(s.Tmin, minOp<scalar>());
+        reduce(s.Tmax, maxOp<scalar>());
+    }
+    if (nAll == 0) return bedStatistics();
+    s.Tmean /= nAll;
+    s.porosity /= nAll;
+    s.h /= nAll;
+    s.Re /= nAll;
     return s;
 }
 

@@ -120,6 +120,41 @@ private:
 
     phaseClock clock_;
 
+    // Domain decomposition (thermalDEMCloudParallel.C): each rank owns the particles whose
+    // centres are in its cells; owned particles within halo_ of a processor patch are copied
+    // to that neighbour as ghosts every CFD step, their x, v, omega, T refreshed every DEM
+    // sub-step (DEMSettings::afterDrift); those that left migrate after the sub-steps.
+    struct neighbourDomain
+    {
+        label proc = -1;                        // neighbour rank
+        boundBox box;                           // its mesh's bounding box
+        std::vector<std::size_t> send;          // owned indices sent to it as ghosts
+        std::vector<std::int64_t> ghostGid;     // gids of its ghosts here, in received order
+        std::vector<std::size_t> ghost;         // their particle indices
+    };
+    std::vector<neighbourDomain> domains_;
+    DynamicList<boundBox> patchBoxes_;  // this rank's processor patches
+    scalar rMax_ = 0;                   // largest particle radius, all ranks [m]
+    scalar reach_ = 0;                  // ranks within this of our box are neighbours [m]
+    scalar motion_ = 0;                 // motion budget over one CFD step [m]
+    scalar halo_ = 0;                   // ghost layer width [m]
+    label nGlobal_ = 0;                 // particles over all ranks (conserved)
+    bool listsStale_ = false;           // particles moved between owned and ghost since the
+                                        // last neighbour-list build
+    std::vector<thermalDEM::Vec3> xExchanged_;  // owned centres at the last ghost exchange
+    label motionWarnings_ = 0;
+    label nMigrated_ = 0;               // particles that changed rank, cumulative
+
+    void setUpDomains();
+    void keepLocal(vectorField& x, vectorField& v, vectorField& omega, scalarField& d,
+                   scalarField& T, labelList& id) const;
+    void updateHalo(scalar dt);
+    void exchangeGhosts();
+    void refreshGhosts();
+    void migrate();
+    void syncGhostHistory();
+    void gatherPatch(const polyPatch& pp, pointField& pts, faceList& faces) const;
+
     // State read at a restart, applied after the system is initialised
     struct restartState
     {
@@ -182,8 +217,11 @@ public:
     const volScalarField& KTTp() const { return KTTp_; }
     const thermalDEM::System& system() const { return *sys_; }
     phaseClock& clock() { return clock_; }
-    scalar heatToParticles() const { return heatToParticles_; }
+    //- Heat convected to the particles, all ranks [J] (collective in parallel)
+    scalar heatToParticles() const { return returnReduce(heatToParticles_, sumOp<scalar>()); }
     label nParticles() const { return active_ ? label(sys_->particles().nOwned) : 0; }
+    //- Particles over all ranks (collective in parallel)
+    label nGlobalParticles() const { return returnReduce(nParticles(), sumOp<label>()); }
 
     //- Particle statistics for bed.dat
     struct bedStatistics
