@@ -91,7 +91,7 @@ for ax, exp in zip(axes, experiments):
             ax.axvline(f, color=c, ls=":", lw=1.5)
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_ylim(ERR_MIN if exp != "contact" else 1e-7, ERR_MAX * 3)
+    ax.set_ylim({"contact": 1e-7, "thermal": ERR_MIN, "drag": 1e-4}[exp], ERR_MAX * 3)
     ax.set_xlabel("dt / predicted limit")
     ax.set_ylabel(errLabel[exp])
     ax.set_title(titles[exp], fontsize=9)
