@@ -26,6 +26,7 @@ add_subdirectory(libthermalDEM)
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+add_subdirectory(tutorials/stabilityMap)
 
 if(THERMALDEM_SOLVER)
     include(cmake/foamApplication.cmake)
