@@ -96,3 +96,65 @@ TEST(Migration, losingTheHistoryIsVisible)
     EXPECT_GT(std::abs(ref.particles().v[i].x - mig.particles().v[k].x),
               1e-3 * std::abs(ref.particles().v[i].x));
 }
+
+// Restart: a new System built from a saved state (positions, velocities, spins, temperatures,
+// last forces) plus contactHistory() continues like the original run.
+TEST(Migration, restartFromSavedStateAndHistory)
+{
+    System ref = scene();
+    long k = 0;
+    while (k < 1000 || ref.neighbours().touching() < 2)
+    {
+        ref.step();
+        ASSERT_LT(++k, 3000) << "the pyramid never closed";
+    }
+    const auto history = ref.contactHistory();
+    EXPECT_GE(history.size(), 4u);      // two pairs and at least two floor contacts
+    const Particles saved = ref.particles();
+
+    System fresh = [&]()
+    {
+        MaterialTable mats;
+        Material m = material("glass", 1e7, 0.3, 2500, 0.3, 0.5);
+        m.muRoll = 0.05;
+        mats.add(m);
+        DEMSettings s = quietSettings(2e-6);
+        s.gravity = {0, 0, -9.81};
+        System sys(mats, s);
+        for (std::size_t i = 0; i < saved.nOwned; ++i)
+        {
+            ParticleInit p;
+            p.gid = saved.gid[i];
+            p.x = saved.x[i];
+            p.v = saved.v[i];
+            p.omega = saved.omega[i];
+            p.radius = saved.radius[i];
+            p.T = saved.T[i];
+            sys.addParticle(p);
+        }
+        PlaneWall w;
+        w.name = "floor";
+        sys.addWall(w);
+        return sys;
+    }();
+    fresh.initialise();
+    auto& P = fresh.particles();
+    for (std::size_t i = 0; i < P.nOwned; ++i)
+    {
+        P.f[i] = saved.f[i];            // velocity Verlet starts from the last step's forces
+        P.torque[i] = saved.torque[i];
+    }
+    EXPECT_EQ(fresh.restoreContactHistory(history), history.size());
+    ref.run(2000);
+    fresh.run(2000);
+    for (std::int64_t g = 0; g < 3; ++g)
+    {
+        const long i = ref.indexOf(g), j = fresh.indexOf(g);
+        const auto& A = ref.particles();
+        // same particles in the same order, same history: the same arithmetic up to round-off
+        // (bound as in the migration test; losingTheHistoryIsVisible shows what is at stake)
+        EXPECT_NEAR(A.v[i].x, P.v[j].x, 1e-10 * (std::abs(A.v[i].x) + 1e-3)) << "gid " << g;
+        EXPECT_NEAR(A.omega[i].y, P.omega[j].y, 1e-10 * (std::abs(A.omega[i].y) + 1)) << "gid " << g;
+        EXPECT_NEAR(A.x[i].z, P.x[j].z, 1e-13) << "gid " << g;
+    }
+}
