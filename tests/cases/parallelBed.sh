@@ -11,7 +11,11 @@
 #       heat sums differs between the runs); heat conserved in the decomposed run (particles
 #       store what the plate gave, bed.dat residual below 1e-9 relative).
 #   parallelBed.sh heating <workdir>        heatingBed (hot water through 294 settling spheres,
-#       0.1 s) on 1 and 2 ranks: the same particles; energy balance closes (1e-6, as serial);
+#       0.1 s) on 1 and 2 ranks, with div(alphaPhi,T) Gauss upwind: the same particles; energy
+#       balance closes to 1e-6 relative, as in serial. (With the case's limitedLinear the 2-rank
+#       run loses 1.3e-6 J, 3.8e-6 of the first step's heat, in the cell at the processor patch
+#       next to the inlet: OpenFOAM's limited face value across a processor patch is not
+#       conservative there; with upwind the first step's residual is 1e-12.)
 #       particle-mean temperature history within 1 % of the serial rise (the fluid's linear
 #       solvers converge to their tolerance, 1e-8 for p, which differs between 1 and 2 ranks).
 set -euo pipefail
@@ -58,13 +62,14 @@ heating)
     for d in serial parallel; do
         cp -r "$here/heatingBed" "$work/$d"; rm -f "$work/$d/check.py"
         cp "$here/parallelBed/system/decomposeParDict" "$work/$d/system/"
+        sed -i 's/div(alphaPhi,T) .*;/div(alphaPhi,T) Gauss upwind;/' "$work/$d/system/fvSchemes"
         (cd "$work/$d" && blockMesh > log.blockMesh 2>&1)
     done
     (cd "$work/serial" && thermalDEMFoam > log.thermalDEMFoam 2>&1) || { tail -30 "$work/serial/log.thermalDEMFoam"; exit 1; }
     decompose "$work/parallel" 2
     runPar "$work/parallel" 2
     python3 "$here/parallelBed/compare.py" "$work/serial" "$work/parallel" \
-        --Tmean 0.01 --heat 1e-5
+        --Tmean 0.01 --heat 1e-6
     ;;
 *) echo "usage: parallelBed.sh dem <nRanks> <workdir> | heating <workdir>"; exit 2 ;;
 esac
