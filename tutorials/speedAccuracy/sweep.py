@@ -63,9 +63,18 @@ def variants(which):
             v.append(V("dt2e-3", "coupling N", dt=2e-3))
             v.append(V("mesh9x125", "mesh", mesh=(9, 125)))
             v.append(V("centre_mesh9x125", "void fraction", cvf="centre", mesh=(9, 125)))
+            # ... which stops at t = 0.004 s (alpha 0.27 < alphaMin 0.3): with alphaMin 0.2
+            v.append(V("centre_mesh9x125_alphaMin0.2", "void fraction", cvf="centre",
+                       mesh=(9, 125), alphaMin=0.2))
+            # 10,000x soft loses a particle at t = 0.204 s with the DEM step at the advisor's
+            # limit: the same at half that step?
+            v.append(V("E10000x_ZhouYuZulli_halfDemDt", "E/ZhouYuZulli", E=E, demDeltaT=None,
+                       demFraction=0.5))
     # coupling interval N = deltaT/demDeltaT at the flagship's E (demDeltaT ~5e-6 s)
     v.append(V("dt5e-4", "coupling N", dt=5e-4))
     v.append(V("mesh25x375", "mesh", mesh=(25, 375)))
+    # ... which stops at t = 0 (alpha 0.27 < alphaMin 0.3 in 2 mm cells): with alphaMin 0.2
+    v.append(V("mesh25x375_alphaMin0.2", "mesh", mesh=(25, 375), alphaMin=0.2))
     # the noise floor: the flagship with a DEM step 0.5 % shorter (N 201), which changes nothing
     # physical; the particle trajectories are chaotic, so it measures how far apart two
     # equally good runs end up
@@ -127,6 +136,8 @@ def makeCase(work, case, v, end, demDeltaT):
     setEntry(case, tdp, "materials/aluminium/E", "%g" % v["E"])
     setEntry(case, tdp, "conductionCorrection", v["corr"])
     setEntry(case, tdp, "cellVoidFraction", v["cvf"])
+    if v.get("alphaMin"):
+        setEntry(case, tdp, "alphaMin", "%g" % v["alphaMin"])
     # foamDictionary writes 6 digits, too few for deltaT/demDeltaT to be whole: regex
     p = os.path.join(case, tdp)
     txt = open(p).read()
