@@ -154,8 +154,8 @@ def main():
     marker = {"flagship": ("*", "k"), "E/none": ("o", "tab:red"),
               "E/ZhouYuZulli": ("s", "tab:blue"), "E/Morris": ("^", "tab:green"),
               "coupling N": ("D", "tab:purple"), "void fraction": ("P", "tab:orange"),
-              "mesh": ("X", "tab:brown")}
-    fig, axs = plt.subplots(1, 2, figsize=(15, 6.5))
+              "mesh": ("X", "tab:brown"), "combined": ("h", "tab:olive")}
+    fig, axs = plt.subplots(1, 2, figsize=(15, 8))
     for ax, key, title in [(axs[0], "err_Tp", "mean particle temperature (bed.dat Tp_mean)"),
                            (axs[1], "err_bedExit", "fluid T leaving the bed (plane y = 0.1215 m)")]:
         for g in groups:
@@ -173,8 +173,8 @@ def main():
             ax.axhline(noise[key], color="tab:gray", lw=1, ls="-.",
                        label="noise floor (%s)" % noise["name"])
         ax.axvline(ref["cpu"], color="grey", lw=0.8, ls=":")
-        ax.annotate("reference (%.0f s)" % ref["cpu"], (ref["cpu"], ax.get_ylim()[0]),
-                    rotation=90, fontsize=7, va="bottom", ha="right", color="grey")
+        ax.text(ref["cpu"], 0.5, "reference (%.0f s CPU)" % ref["cpu"], rotation=90, fontsize=8,
+                va="center", ha="right", color="grey", transform=ax.get_xaxis_transform())
         ax.set_xscale("log"); ax.set_yscale("log")
         ax.set_xlabel("CPU time of the run [s] (solver ExecutionTime, %g s of heating)" % end)
         ax.set_ylabel("RMS error of theta = (T - T0)/(Tin - T0) vs reference")
@@ -183,7 +183,11 @@ def main():
     axs[0].legend(fontsize=8, loc="best")
     fig.suptitle("Speed-accuracy: shortened liquidFluidizedBedHeating (reference: E = %g Pa, "
                  "%s, deltaT %g s, N %d)" % (ref["E"], ref["corr"], ref["dt"], ref["N"]))
-    fig.tight_layout()
+    failed = ["%s: %s" % (r["name"], r["note"]) for r in rows if r.get("ok") is False]
+    if failed:
+        fig.text(0.01, 0.01, "did not finish (not on the chart):\n" + "\n".join(failed),
+                 fontsize=7, va="bottom", family="monospace")
+    fig.tight_layout(rect=(0, 0.03 + 0.018 * len(failed), 1, 1))
     fig.savefig(os.path.join(a.out, "speedAccuracy.png"), dpi=80)
 
     fig, axs = plt.subplots(1, 3, figsize=(18, 5))

@@ -75,6 +75,8 @@ def variants(which):
     v.append(V("mesh25x375", "mesh", mesh=(25, 375)))
     # ... which stops at t = 0 (alpha 0.27 < alphaMin 0.3 in 2 mm cells): with alphaMin 0.2
     v.append(V("mesh25x375_alphaMin0.2", "mesh", mesh=(25, 375), alphaMin=0.2))
+    # the two cheap knobs together: the coarse mesh (cheaper) with the half CFD step (closer)
+    v.append(V("mesh9x125_dt5e-4", "combined", mesh=(9, 125), dt=5e-4))
     # the noise floor: the flagship with a DEM step 0.5 % shorter (N 201), which changes nothing
     # physical; the particle trajectories are chaotic, so it measures how far apart two
     # equally good runs end up
