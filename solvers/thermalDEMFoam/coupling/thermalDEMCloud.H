@@ -144,6 +144,7 @@ private:
     std::vector<thermalDEM::Vec3> xExchanged_;  // owned centres at the last ghost exchange
     label motionWarnings_ = 0;
     label nMigrated_ = 0;               // particles that changed rank, cumulative
+    std::vector<List<scalar>> refreshSend_, refreshRecv_;    // buffers of refreshGhosts()
 
     void setUpDomains();
     void keepLocal(vectorField& x, vectorField& v, vectorField& omega, scalarField& d,

@@ -347,35 +347,56 @@ void Foam::thermalDEMCloud::refreshGhosts()
 {
     // After the drift of a sub-step: the ghosts' x, v (half-step), omega and T from their
     // owners, which have just drifted the same way; the force pass then sees equal states.
+    // Point to point, non-blocking, with the sizes fixed at the last ghost exchange (no size
+    // exchange: this runs every DEM sub-step).
     auto& P = sys_->particles();
-    PstreamBuffers pb(Pstream::commsTypes::nonBlocking);
-    for (const neighbourDomain& d : domains_)
+    const label start = UPstream::nRequests();
+    const int tag = UPstream::msgType() + 7;
+    refreshRecv_.resize(domains_.size());
+    refreshSend_.resize(domains_.size());
+    for (std::size_t k = 0; k < domains_.size(); ++k)
     {
-        List<scalar> buf(10*d.send.size());
-        label k = 0;
+        List<scalar>& buf = refreshRecv_[k];
+        buf.setSize(10*domains_[k].ghost.size());
+        if (buf.empty()) continue;
+        UIPstream::read
+        (
+            UPstream::commsTypes::nonBlocking, domains_[k].proc,
+            reinterpret_cast<char*>(buf.data()), buf.byteSize(), tag
+        );
+    }
+    for (std::size_t k = 0; k < domains_.size(); ++k)
+    {
+        const neighbourDomain& d = domains_[k];
+        List<scalar>& buf = refreshSend_[k];
+        buf.setSize(10*d.send.size());
+        if (buf.empty()) continue;
+        label m = 0;
         for (std::size_t i : d.send)
         {
-            buf[k++] = P.x[i].x; buf[k++] = P.x[i].y; buf[k++] = P.x[i].z;
-            buf[k++] = P.v[i].x; buf[k++] = P.v[i].y; buf[k++] = P.v[i].z;
-            buf[k++] = P.omega[i].x; buf[k++] = P.omega[i].y; buf[k++] = P.omega[i].z;
-            buf[k++] = P.T[i];
+            buf[m++] = P.x[i].x; buf[m++] = P.x[i].y; buf[m++] = P.x[i].z;
+            buf[m++] = P.v[i].x; buf[m++] = P.v[i].y; buf[m++] = P.v[i].z;
+            buf[m++] = P.omega[i].x; buf[m++] = P.omega[i].y; buf[m++] = P.omega[i].z;
+            buf[m++] = P.T[i];
         }
-        UOPstream os(d.proc, pb);
-        os << buf;
+        UOPstream::write
+        (
+            UPstream::commsTypes::nonBlocking, d.proc,
+            reinterpret_cast<const char*>(buf.cdata()), buf.byteSize(), tag
+        );
     }
-    pb.finishedSends();
-    for (const neighbourDomain& d : domains_)
+    UPstream::waitRequests(start);
+    for (std::size_t k = 0; k < domains_.size(); ++k)
     {
-        UIPstream is(d.proc, pb);
-        List<scalar> buf(is);
-        label k = 0;
-        for (std::size_t g : d.ghost)
+        const List<scalar>& buf = refreshRecv_[k];
+        label m = 0;
+        for (std::size_t g : domains_[k].ghost)
         {
-            P.x[g] = {buf[k], buf[k + 1], buf[k + 2]};
-            P.v[g] = {buf[k + 3], buf[k + 4], buf[k + 5]};
-            P.omega[g] = {buf[k + 6], buf[k + 7], buf[k + 8]};
-            P.T[g] = buf[k + 9];
-            k += 10;
+            P.x[g] = {buf[m], buf[m + 1], buf[m + 2]};
+            P.v[g] = {buf[m + 3], buf[m + 4], buf[m + 5]};
+            P.omega[g] = {buf[m + 6], buf[m + 7], buf[m + 8]};
+            P.T[g] = buf[m + 9];
+            m += 10;
         }
     }
 }
@@ -575,7 +596,13 @@ void Foam::thermalDEMCloud::migrate()
             << mesh_.time().timeName() << " (" << returnReduce(nUnsent, sumOp<label>())
             << " were near no processor patch). " << written << nl << exit(FatalError);
     }
-    nMigrated_ += returnReduce(label(arrivals.size()), sumOp<label>());
+    const label nArrived = returnReduce(label(arrivals.size()), sumOp<label>());
+    nMigrated_ += nArrived;
+    if (nArrived)
+    {
+        Info<< "thermalDEM: " << nArrived << " particles changed rank (" << nMigrated_
+            << " since the start)" << nl;
+    }
 }
 
 
