@@ -22,8 +22,12 @@ Allrun on the full run). Exit status 1 if a check fails. Every bound and its rea
               particles pass through this plane (measured drops of 17 K at 1.1-1.3 s), so
               only its rise and bounds are asserted.
   outlet T    bounded by the inlet and initial temperatures within BOUND_TOL (the scheme is
-              bounded: limitedLinear, the exchange is exact), non-decreasing within MONO_TOL;
-              with 8 s or more of heating also risen by RISE_MIN (the water needs about
+              bounded: limitedLinear, the exchange is exact), non-decreasing within
+              OUTLET_TOL = 2 K: the heat front reaches the outlet as plumes with pockets of
+              water that passed cooler particles (see the snapshot at 2 s), and the outlet
+              average dips by up to 1.07 K (1.4 % of the 75 K step) in the full run's first
+              5.2 s;
+              with 5 s or more of heating also risen by RISE_MIN (the water needs about
               0.75 m / 0.187 m/s = 4 s to cross the column, so a shorter run only sees the
               monitor plane rise).
   mid-plane   every centre within 1e-6 m of z = d/2: frontAndBack is not a DEM wall, so
@@ -42,7 +46,8 @@ N_PARTICLES = 2244
 D = 0.0015              # particle diameter = slab thickness [m]
 T_IN, T_0 = 373.15, 298.15
 ENERGY_TOL = 1e-8
-MONO_TOL = 0.5          # [K]
+MONO_TOL = 0.5          # [K] near the distributor
+OUTLET_TOL = 2.0        # [K] at the outlet, see above
 BOUND_TOL = 0.05        # [K]
 RISE_MIN = 0.5          # of T_IN - T_0
 
@@ -108,7 +113,7 @@ def main():
         return None
 
     low = monitor('monitorLow')
-    check(low is not None or t_end >= 8.0,
+    check(low is not None or t_end >= 5.0,
           'monitorLow output present (needed when the run is too short for the outlet)')
     if low:
         t, T = low
@@ -124,8 +129,8 @@ def main():
 
     t, T = lfb.outlet_temperature(case)
     t, T = zip(*[(a, b) for a, b in zip(t, T) if a <= 15.0])
-    r = rising('outlet', t, T, MONO_TOL)
-    if t[-1] >= 8.0:
+    r = rising('outlet', t, T, OUTLET_TOL)
+    if t[-1] >= 5.0:
         check(r >= RISE_MIN, 'outlet T risen by >= %.2f of T_in - T_0' % RISE_MIN)
 
     Tm = [bed['Tp_mean'][k] for k in heat]
