@@ -114,7 +114,7 @@ def main():
 
     low = monitor('monitorLow')
     check(low is not None or t_end >= 5.0,
-          'monitorLow output present (needed when the run is too short for the outlet)')
+          'monitorLow output present, or the run long enough (>= 5 s) to check the outlet')
     if low:
         t, T = low
         r = rising('monitor plane y = 0.0315 m', t, T, MONO_TOL)
