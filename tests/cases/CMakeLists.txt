@@ -56,3 +56,5 @@ thermalDEM_add_case_test(parallelBed.dem4 PROCS 2
     COMMAND ${cases}/parallelBed.sh dem 4 ${work}/parallelBed.dem4)
 thermalDEM_add_case_test(parallelBed.heating PROCS 2
     COMMAND ${cases}/parallelBed.sh heating ${work}/parallelBed.heating)
+thermalDEM_add_case_test(parallelBed.fill PROCS 2
+    COMMAND ${cases}/parallelBed.sh fill ${work}/parallelBed.fill)

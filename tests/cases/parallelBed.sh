@@ -18,6 +18,9 @@
 #       conservative there; with upwind the first step's residual is 1e-12.)
 #       particle-mean temperature history within 1 % of the serial rise (the fluid's linear
 #       solvers converge to their tolerance, 1e-8 for p, which differs between 1 and 2 ranks).
+#   parallelBed.sh fill <workdir>           fillAndSettle on 2 ranks: the parallel fill, particles
+#       migrating across the processor boundary as they fall and settle; fillAndSettle's own
+#       check (all 300 inside, at rest, solid fraction) and at least one migration.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 source "$here/../../etc/bashrc"
@@ -71,5 +74,20 @@ heating)
     python3 "$here/parallelBed/compare.py" "$work/serial" "$work/parallel" \
         --Tmean 0.01 --heat 1e-6
     ;;
-*) echo "usage: parallelBed.sh dem <nRanks> <workdir> | heating <workdir>"; exit 2 ;;
+fill)
+    # fillAndSettle on 2 ranks: 300 spheres drawn by the parallel fill, falling through the
+    # processor boundary and settling: particles migrate (with their histories), none is lost
+    work=$1
+    rm -rf "$work"; mkdir -p "$(dirname "$work")"
+    cp -r "$here/fillAndSettle" "$work"
+    cp "$here/parallelBed/system/decomposeParDict" "$work/system/"
+    (cd "$work" && blockMesh > log.blockMesh 2>&1)
+    runPar "$work" 2
+    moved=$(grep -c "changed rank" "$work/log.thermalDEMFoam" || true)
+    total=$(grep "changed rank" "$work/log.thermalDEMFoam" | tail -1 | sed 's/.*(\([0-9]*\) since.*/\1/')
+    echo "migration: particles changed rank in $moved CFD steps, ${total:-0} in all"
+    [ "${total:-0}" -gt 0 ] || { echo "FAIL: no particle changed rank (migration not exercised)"; exit 1; }
+    python3 "$here/fillAndSettle/check.py" "$work"
+    ;;
+*) echo "usage: parallelBed.sh dem <nRanks> <workdir> | heating <workdir> | fill <workdir>"; exit 2 ;;
 esac
