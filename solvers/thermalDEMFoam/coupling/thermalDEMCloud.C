@@ -172,7 +172,10 @@ Foam::thermalDEMCloud::thermalDEMCloud
             )
         )
     );
-    search_.reset(new meshSearch(mesh_));
+    // face-plane point-in-cell tests: exact for the convex cells of a block mesh, and several
+    // times cheaper than the default tet decomposition (every particle and divided point
+    // is located every step)
+    search_.reset(new meshSearch(mesh_, polyMesh::FACE_PLANES));
 
     startTimeIndex_ = mesh_.time().startTimeIndex();
     readSettings();
@@ -396,10 +399,20 @@ void Foam::thermalDEMCloud::addWalls()
                 << exit(FatalIOError);
         }
 
-        // The patch's faces, fan-triangulated from their first point
         pointField pts(pp.localPoints());
         faceList faces(pp.localFaces());
         if (Pstream::parRun()) gatherPatch(pp, pts, faces);
+
+        // plane yes: the patch is made of a few flat sides (a slab's faces, a box's walls):
+        // each becomes an infinite plane, far cheaper than its triangles. The particles must
+        // meet only the part of each plane that the patch covers.
+        if (wd->getOrDefault<bool>("plane", false))
+        {
+            addPlanes(pp.name(), pts, faces, w);
+            continue;
+        }
+
+        // The patch's faces, fan-triangulated from their first point
         for (const point& x : pts) w.vertices.push_back(toVec3(x));
         for (const face& f : faces)
         {
@@ -410,6 +423,54 @@ void Foam::thermalDEMCloud::addWalls()
         }
         sys_->addWall(w);
     }
+}
+
+
+void Foam::thermalDEMCloud::addPlanes
+(
+    const word& name,
+    const pointField& pts,
+    const faceList& faces,
+    const thermalDEM::TriangleWall& w
+)
+{
+    // Group the faces (the whole patch, gathered from every rank in parallel) by plane: unit
+    // normal into the domain and offset n.x, to 1e-9 of the patch's size; more than six
+    // planes is not a set of flat sides.
+    const scalar tol = 1e-9*max(mag(boundBox(pts).span()), SMALL);
+    struct plane { vector n; scalar offset; point x; };
+    std::vector<plane> planes;
+    for (const face& f : faces)
+    {
+        const vector n = -f.unitNormal(pts);        // boundary normals point outwards
+        const point x = f.centre(pts);
+        bool found = false;
+        for (const plane& q : planes)
+        {
+            if (mag(n - q.n) < 1e-9 && mag((n & x) - q.offset) < tol) { found = true; break; }
+        }
+        if (!found) planes.push_back({n, n & x, x});
+        if (planes.size() > 6)
+        {
+            FatalIOErrorInFunction(dict_().subDict("walls"))
+                << "patch " << name << " is not made of flat sides (more than 6 planes)"
+                << " but has plane yes" << nl << "    Remove plane yes to use its faces"
+                << nl << exit(FatalIOError);
+        }
+    }
+    for (std::size_t k = 0; k < planes.size(); ++k)
+    {
+        thermalDEM::PlaneWall pw;
+        pw.name = name + (planes.size() > 1 ? "_" + std::to_string(k) : "");
+        pw.point = toVec3(planes[k].x);
+        pw.normal = toVec3(planes[k].n);
+        pw.material = w.material;
+        pw.rigid = w.rigid;
+        pw.thermal = w.thermal;
+        sys_->addWall(pw);
+    }
+    Info<< "thermalDEM: wall patch " << name << ": " << label(planes.size())
+        << " plane(s)" << nl;
 }
 
 
@@ -464,6 +525,15 @@ void Foam::thermalDEMCloud::addParticles()
             {
                 restart_->history = readContactHistory(global);
             }
+        }
+        if (x.size() != d.size() || x.size() != v.size())
+        {
+            FatalErrorInFunction
+                << "restart from " << cloudDir << ": the cloud's positions hold "
+                << x.size() << " particles but d holds " << d.size() << " and U "
+                << v.size() << nl
+                << "    (a cloud written without OpenFOAM's 'coordinates' file, or a"
+                << " truncated write?)" << nl << exit(FatalError);
         }
         Info<< "thermalDEM: restarting " << x.size() << " particles from " << cloudDir << nl;
     }
@@ -1006,8 +1076,22 @@ void Foam::thermalDEMCloud::writeParticles() const
     const auto& P = sys_->particles();
     const std::size_t n = P.nOwned;
 
-    passiveParticleCloud c(mesh_, cloudName_, IDLList<passiveParticle>());
+    // Particles in the mesh; one outside it (the run is stopping because of it, and the
+    // log names it) has no cell and is left out of every field alike.
+    std::vector<std::size_t> kept;
+    kept.reserve(n);
     for (std::size_t i = 0; i < n; ++i)
+    {
+        if (cell_.size() > i && cell_[i] >= 0) kept.push_back(i);
+    }
+    if (kept.size() < n)
+    {
+        WarningInFunction
+            << label(n - kept.size()) << " particles outside the mesh are not written" << endl;
+    }
+
+    passiveParticleCloud c(mesh_, cloudName_, IDLList<passiveParticle>());
+    for (std::size_t i : kept)
     {
         c.addParticle(new passiveParticle(mesh_, toVector(P.x[i]), cell_[i]));
     }
@@ -1015,28 +1099,26 @@ void Foam::thermalDEMCloud::writeParticles() const
     {
         return IOobject(name, mesh_.time().timeName(), c, IOobject::NO_READ, IOobject::NO_WRITE);
     };
-    const label np = label(n);
+    const label np = label(kept.size());
     vectorIOField U(io("U"), np), omega(io("omega"), np);
     scalarIOField d(io("d"), np), T(io("T"), np);
     labelIOField id(io("id"), np);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        U[i] = toVector(P.v[i]);
-        omega[i] = toVector(P.omega[i]);
-        d[i] = 2*P.radius[i];
-        T[i] = P.T[i];
-        id[i] = label(P.gid[i]);
-    }
     // restart state: exact positions, the last step's force, torque and heat rate (velocity
     // Verlet starts from them) and the contact histories
     vectorIOField x(io("position"), np), f(io("f"), np), torque(io("torque"), np);
     scalarIOField Q(io("Q"), np);
-    for (std::size_t i = 0; i < n; ++i)
+    for (label k = 0; k < np; ++k)
     {
-        x[i] = toVector(P.x[i]);
-        f[i] = toVector(P.f[i]);
-        torque[i] = toVector(P.torque[i]);
-        Q[i] = P.Q[i];
+        const std::size_t i = kept[k];
+        U[k] = toVector(P.v[i]);
+        omega[k] = toVector(P.omega[i]);
+        d[k] = 2*P.radius[i];
+        T[k] = P.T[i];
+        id[k] = label(P.gid[i]);
+        x[k] = toVector(P.x[i]);
+        f[k] = toVector(P.f[i]);
+        torque[k] = toVector(P.torque[i]);
+        Q[k] = P.Q[i];
     }
     c.write();
     for (const regIOobject* o :

@@ -170,6 +170,8 @@ private:
     void buildSystem();
     void addWalls();
     void addParticles();
+    void addPlanes(const word& name, const pointField& pts, const faceList& faces,
+                   const thermalDEM::TriangleWall& w);
     vectorField fillRegion(const dictionary& fillDict, scalar radius) const;
     [[noreturn]] void fail(const std::string& msg) const;
     void checkSubSteps(scalar dt);
