@@ -58,13 +58,14 @@ def theta(c, grid):
     return (np.interp(grid, c[:, 0], c[:, 1]) - T0) / (TIN - T0)
 
 
-def pareto(points, tol=1.05):
+def pareto(points, ctol=1.15, etol=1.05):
     """Indices of the points (cost, err) no other point beats: at least as good in both (within
-    the factor tol, 5 %: CPU times and errors closer than that are not told apart) and better
-    than that in one."""
+    the factors ctol, etol) and better than that in one. CPU times within 15 % are not told
+    apart: on the shared machine runs doing the same work differed by that much (E1000x_none
+    61 s, E1000x_ZhouYuZulli 70 s: same mechanics, conduction negligible); errors within 5 %."""
     idx = []
     for i, (c, e) in enumerate(points):
-        if not any((c2 <= c * tol and e2 <= e * tol) and (c2 * tol < c or e2 * tol < e)
+        if not any((c2 <= c * ctol and e2 <= e * etol) and (c2 * ctol < c or e2 * etol < e)
                    for j, (c2, e2) in enumerate(points) if j != i):
             idx.append(i)
     return sorted(idx, key=lambda i: points[i][0])
@@ -188,7 +189,7 @@ def main():
         fig.text(0.01, 0.01, "did not finish (not on the chart):\n" + "\n".join(failed),
                  fontsize=7, va="bottom", family="monospace")
     fig.tight_layout(rect=(0, 0.03 + 0.018 * len(failed), 1, 1))
-    fig.savefig(os.path.join(a.out, "speedAccuracy.png"), dpi=80)
+    fig.savefig(os.path.join(a.out, "speedAccuracy.png"), dpi=72)
 
     fig, axs = plt.subplots(1, 3, figsize=(18, 5))
     for m in [ref] + [m for m in metas if m["ok"] and m["name"] != "reference"]:
@@ -203,7 +204,7 @@ def main():
         ax.set_xlabel("t [s]"); ax.set_title(t); ax.grid(alpha=0.3)
     axs[2].legend(fontsize=6, ncol=2)
     fig.tight_layout()
-    fig.savefig(os.path.join(a.out, "curves.png"), dpi=70)
+    fig.savefig(os.path.join(a.out, "curves.png"), dpi=55)
 
     print("%-24s %-14s %8s %8s %9s %9s %9s %s" % ("variant", "group", "cpu[s]", "clock[s]",
                                                    "err", "err_Tp", "err_exit", "pareto Tp/exit"))
