@@ -92,11 +92,13 @@ try:
 except ImportError:
     print('no matplotlib (apt-get install python3-matplotlib): no plots')
     sys.exit(0)
-for xkey, xlabel, fname in (('porosity', 'bed porosity (mean particle void fraction)', 'h_vs_porosity.png'),
+for xkey, xlabel, fname in (('porosity', 'bed porosity (mean particle void fraction; dotted: from bed height)', 'h_vs_porosity.png'),
                             ('Re', 'mean particle Reynolds number', 'h_vs_Re.png')):
     fig, ax = plt.subplots(figsize=(5, 4))
     ax.plot([r[xkey] for r in rows], [r['h'] for r in rows], 'o-', label='thermalDEMFoam (Gunn)')
     if xkey == 'porosity':
+        ax.plot([r['porosity_height'] for r in rows], [r['h'] for r in rows], 'v:',
+                label='thermalDEMFoam, porosity from bed height')
         ax.plot([v[0] for v in paper.values()], [v[1] for v in paper.values()], 's--',
                 label='seed paper (Fig. 5)')
     for r in rows:
