@@ -58,3 +58,7 @@ thermalDEM_add_case_test(parallelBed.heating PROCS 2
     COMMAND ${cases}/parallelBed.sh heating ${work}/parallelBed.heating)
 thermalDEM_add_case_test(parallelBed.fill PROCS 2
     COMMAND ${cases}/parallelBed.sh fill ${work}/parallelBed.fill)
+
+# the flagship's short variant (1.5 s of heating, in the tutorial's own run.short folder)
+thermalDEM_add_case_test(tutorial.liquidFluidizedBedHeating.short
+    COMMAND ${PROJECT_SOURCE_DIR}/tutorials/liquidFluidizedBedHeating/Allrun.short)
