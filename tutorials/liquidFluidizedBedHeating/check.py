@@ -30,9 +30,9 @@ Allrun on the full run). Exit status 1 if a check fails. Every bound and its rea
               with 5 s or more of heating also risen by RISE_MIN (the water needs about
               0.75 m / 0.187 m/s = 4 s to cross the column, so a shorter run only sees the
               monitor plane rise).
-  mid-plane   every centre within 1e-6 m of z = d/2: frontAndBack is not a DEM wall, so
-              nothing but the in-plane forces holds the particles in the slab; they are in
-              the plane exactly, a drift would be round-off (1e-19 m).
+  mid-plane   every centre within 1e-6 m of z = d/2: the frontAndBack DEM planes, which every
+              particle touches, hold them there (measured: exactly d/2); without them a
+              layer squeezed in its plane buckles out of it and this check fails first.
   particles T mean particle temperature non-decreasing (all water is at least as warm as
               the bed while heating) to 1e-9 K, and every particle between 25 C and 100 C.
 
@@ -94,8 +94,8 @@ def main():
     check(len(x) == N_PARTICLES, 'no particle lost')
     dz = max(abs(p[2] - 0.5 * D) for p in x)
     print('particles: largest distance from the mid-plane z = d/2: %.3g m' % dz)
-    check(dz < 1e-6, 'particles stay on the mid-plane within 1e-6 m (frontAndBack is no DEM '
-          'wall: all forces lie in the plane)')
+    check(dz < 1e-6, 'particles stay on the mid-plane within 1e-6 m (held by the frontAndBack '
+          'planes)')
 
     rel = bed['relResidual']
     worst = max(abs(r) for r in rel)
