@@ -68,8 +68,9 @@ def variants(which):
                        mesh=(9, 125), alphaMin=0.2))
             # 10,000x soft loses a particle at t = 0.204 s with the DEM step at the advisor's
             # limit: the same at half that step?
-            v.append(V("E10000x_ZhouYuZulli_halfDemDt", "E/ZhouYuZulli", E=E, demDeltaT=None,
-                       demFraction=0.5))
+            for corr in ["none", "ZhouYuZulli", "Morris"]:
+                v.append(V("E10000x_%s_halfDemDt" % corr, "E/" + corr, E=E, corr=corr,
+                           demDeltaT=None, demFraction=0.5))
     # coupling interval N = deltaT/demDeltaT at the flagship's E (demDeltaT ~5e-6 s)
     v.append(V("dt5e-4", "coupling N", dt=5e-4))
     v.append(V("mesh25x375", "mesh", mesh=(25, 375)))
