@@ -654,7 +654,8 @@ void System::scatterContacts(double dtHist)
     const double* __restrict pd = batch_.damp.data();
     const double* __restrict ps = batch_.slip.data();
     const bool heatImpact = set_.impactHeating, heatFriction = set_.frictionalHeating;
-    double damp = 0, slip = 0;
+    double damp = 0, slip = 0, conducted = 0;
+    const std::uint32_t nOwned = std::uint32_t(p_.nOwned);
     for (std::size_t c = 0; c < nc; ++c)
     {
         const std::uint32_t i = bi[c], k = bk[c];
@@ -668,6 +669,9 @@ void System::scatterContacts(double dtHist)
         Q[k] -= qc[c];
         damp += pd[c];
         slip += ps[c];
+        // heat through the contact, for the mechanism budget; a pair with a ghost is
+        // computed on both ranks, so each counts half of it
+        conducted += (i < nOwned && k < nOwned ? 1.0 : 0.5) * std::abs(qc[c]);
     }
     if (anyRolling_)
     {
@@ -697,6 +701,7 @@ void System::scatterContacts(double dtHist)
     }
     if (dtHist > 0)
     {
+        conducted_ += conducted * dtHist;
         dissipated_ += (damp + slip) * dtHist;
         if (heatImpact) impactHeat_ += damp * dtHist;
         if (heatFriction) frictionHeat_ += slip * dtHist;
@@ -952,6 +957,7 @@ EnergyBudget System::energy() const
     E.frictionHeat = frictionHeat_;
     E.impactHeat = impactHeat_;
     E.wallHeat = wallHeat_;
+    E.conducted = conducted_;
     return E;
 }
 

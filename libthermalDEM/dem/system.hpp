@@ -89,6 +89,7 @@ struct EnergyBudget
     double frictionHeat = 0;        // heat added by Phi_mu (accumulated)
     double impactHeat = 0;          // heat added by Phi_impact (accumulated)
     double wallHeat = 0;            // heat received from walls by conduction (accumulated)
+    double conducted = 0;           // |heat| through particle-particle contacts (accumulated)
     double mechanical() const { return kinetic + rotational + gravity + elastic; }
 };
 
@@ -220,7 +221,7 @@ private:
     bool trackConductance_ = true;
     double time_ = 0;
     long steps_ = 0;
-    double dissipated_ = 0, frictionHeat_ = 0, impactHeat_ = 0, wallHeat_ = 0;
+    double dissipated_ = 0, frictionHeat_ = 0, impactHeat_ = 0, wallHeat_ = 0, conducted_ = 0;
     std::int64_t nextGid_ = 0;
     bool initialised_ = false;
 

@@ -66,5 +66,15 @@ for t in foamio.time_dirs(case)[1:]:
     print('t = %s s: lower %.3f K (exact %.3f), upper %.3f K (exact %.3f)' % (t, lower, e1, upper, e2))
 print('largest difference %.2e K (bound 0.01 K)' % worst)
 ok = worst < 0.01
+
+# The run's mechanism budget (end of the log): all heat the upper sphere gained came through
+# the sphere-sphere contact, so the particle-particle conduction it reports must equal
+# C (T_upper - T0) at the end, to the 1e-3 its printed digits and the bound above allow.
+log = open(os.path.join(case, 'log.thermalDEMFoam')).read()
+line = [l for l in log.splitlines() if l.strip().startswith('particle-particle conduction')][-1]
+budget = float(line.split()[2])
+gained = C * (upper - T0)
+print('budget: particle-particle conduction %.5g J, upper sphere gained %.5g J' % (budget, gained))
+ok = ok and abs(budget / gained - 1) < 1e-3
 print('PASS' if ok else 'FAIL')
 sys.exit(0 if ok else 1)

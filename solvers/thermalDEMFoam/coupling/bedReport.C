@@ -1,4 +1,5 @@
 #include "bedReport.H"
+#include "wallFvPatch.H"
 
 Foam::bedReport::bedReport(const fvMesh& mesh, scalar rhoCp)
 :
@@ -39,7 +40,7 @@ void Foam::bedReport::addBoundaryFluxes
     scalar dt
 )
 {
-    scalar in = 0;
+    scalar in = 0, walls = 0;
     forAll(T.boundaryField(), patchi)
     {
         const fvPatchScalarField& Tp = T.boundaryField()[patchi];
@@ -47,9 +48,12 @@ void Foam::bedReport::addBoundaryFluxes
         const scalarField& phip = alphaPhi.boundaryField()[patchi];
         const scalarField& Dp = alphaDT.boundaryField()[patchi];
         const scalarField& magSf = mesh_.magSf().boundaryField()[patchi];
-        in += sum(-phip*Tp + Dp*Tp.snGrad()*magSf);
+        const scalar patchIn = sum(-phip*Tp + Dp*Tp.snGrad()*magSf);
+        in += patchIn;
+        if (isA<wallFvPatch>(mesh_.boundary()[patchi])) walls += mag(patchIn);
     }
     energyIn_ += rhoCp_*returnReduce(in, sumOp<scalar>())*dt;
+    wallConvection_ += rhoCp_*returnReduce(walls, sumOp<scalar>())*dt;
 }
 
 
@@ -94,4 +98,58 @@ void Foam::bedReport::write
             << energyIn_ << ' ' << dFluid << ' ' << dParticles << ' ' << residual << ' '
             << relativeResidual << endl;
     }
+}
+
+
+void Foam::bedReport::printBudget(const thermalDEMCloud& cloud, Ostream& os)
+{
+    if (!cloud.active()) return;
+    const auto b = cloud.budget();
+    struct row { const char* name; scalar heat; const char* advice; };
+    const row rows[] =
+    {
+        {"particle-fluid convection", b.convection, nullptr},
+        {"particle-particle conduction", b.conduction,
+         b.conductionOn ? "conduction no (thermalDEMProperties) saves its share of the DEM"
+                          " phase" : nullptr},
+        {"particle-wall conduction", b.wallConduction,
+         "thermal adiabatic on the walls in thermalDEMProperties"},
+        {"fluid-wall convection", wallConvection_,
+         "zeroGradient T on the wall patches"}
+    };
+    scalar total = 0;
+    for (const row& r : rows) total += r.heat;
+    os  << nl << "thermalDEM: heat carried by each mechanism (model no more than the scene"
+        << " needs)" << nl
+        << "    mechanism                      heat [J]      share" << nl;
+    for (const row& r : rows)
+    {
+        char line[120];
+        snprintf(line, sizeof line, "    %-28s %12.5g  %7.3f %%", r.name, r.heat,
+                 total > 0 ? 100*r.heat/total : 0.0);
+        os << line << nl;
+    }
+    const phaseClock& clock = const_cast<thermalDEMCloud&>(cloud).clock();
+    scalar seconds = 0;
+    for (int p = 0; p < phaseClock::nPhases; ++p) seconds += clock.seconds(phaseClock::phase(p));
+    if (seconds > 0)
+    {
+        char line[200];
+        snprintf(line, sizeof line,
+            "    run time: exchange coefficients (convection, drag) %.1f %%, DEM (contacts,"
+            " conduction, walls) %.1f %%, fluid solve (with fluid-wall convection) %.1f %%",
+            100*clock.seconds(phaseClock::exchange)/seconds,
+            100*clock.seconds(phaseClock::DEM)/seconds,
+            100*clock.seconds(phaseClock::fluid)/seconds);
+        os << line << nl;
+    }
+    for (const row& r : rows)
+    {
+        if (r.advice && total > 0 && r.heat > 0 && r.heat < 0.01*total)
+        {
+            os  << "    advice: " << r.name << " carries under 1 % of the heat ("
+                << 100*r.heat/total << " %): " << r.advice << nl;
+        }
+    }
+    os << endl;
 }

@@ -31,6 +31,7 @@ class bedReport
     autoPtr<OFstream> os_;
     scalar rhoCp_;
     scalar energyIn_ = 0;        // through fluid boundaries, cumulative [J]
+    scalar wallConvection_ = 0;  // |fluid-wall heat| through wall patches, cumulative [J]
     scalar fluid0_ = 0, particles0_ = 0, wallHeat0_ = 0;
     scalar lastConv_ = 0, lastWall_ = 0;   // cumulative heats at the last row [J]
     bool started_ = false;
@@ -52,6 +53,10 @@ public:
 
     //- Write this coupling step's row
     void write(const thermalDEMCloud& cloud, const volScalarField* T, scalar dt);
+
+    //- The end-of-run table: the share of heat each mechanism carried, the share of run
+    //  time of the phases that compute them, and advice where one carries under 1 %
+    void printBudget(const thermalDEMCloud& cloud, Ostream& os);
 
     //- Relative energy residual of the last row
     scalar relativeResidual = 0;

@@ -941,6 +941,17 @@ void Foam::thermalDEMCloud::evolve(scalar dt)
     }
     clock_.stop();
 
+    // Mechanism budget: the heat each mechanism moved in this step (see heatBudget())
+    {
+        const auto E = sys_->energy();
+        double conv = 0;
+        for (std::size_t i = 0; i < n; ++i) conv += std::abs(P.qExt[i]);
+        budgetConvection_ += conv*dt;
+        budgetWall_ += std::abs(E.wallHeat - wallHeatLast_);
+        budgetConduction_ = E.conducted;
+        wallHeatLast_ = E.wallHeat;
+    }
+
     depositImpulses(dt);
     lastStepDeltaT_ = dt;
     if (Pstream::parRun() && !frozen_)
@@ -967,6 +978,17 @@ void Foam::thermalDEMCloud::checkSubSteps(scalar dt)
             << "    Set system/controlDict deltaT to n*demDeltaT, with adjustTimeStep no. "
             << written << nl << exit(FatalIOError);
     }
+}
+
+
+Foam::thermalDEMCloud::heatBudget Foam::thermalDEMCloud::budget() const
+{
+    heatBudget b;
+    b.convection = returnReduce(budgetConvection_, sumOp<scalar>());
+    b.conduction = returnReduce(budgetConduction_, sumOp<scalar>());
+    b.wallConduction = returnReduce(budgetWall_, sumOp<scalar>());
+    b.conductionOn = active_ && sys_->settings().conduction;
+    return b;
 }
 
 

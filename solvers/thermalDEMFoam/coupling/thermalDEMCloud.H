@@ -116,6 +116,9 @@ private:
 
     // Energy budget [J], cumulative since the run started
     scalar heatToParticles_ = 0;      // convection, fluid -> particles
+    // Mechanism budget [J], cumulative: heat moved by each mechanism (absolute values)
+    scalar budgetConvection_ = 0, budgetConduction_ = 0, budgetWall_ = 0;
+    double wallHeatLast_ = 0;
     scalar lastStepDeltaT_ = 0;       // CFD step of the last evolve() [s]
 
     phaseClock clock_;
@@ -225,6 +228,17 @@ public:
     label nParticles() const { return active_ ? label(sys_->particles().nOwned) : 0; }
     //- Particles over all ranks (collective in parallel)
     label nGlobalParticles() const { return returnReduce(nParticles(), sumOp<label>()); }
+
+    //- Heat moved by each particle mechanism since the start [J], all ranks (collective):
+    //  convection |q_i| dt; particle-particle conduction |heat through each contact|
+    //  (counted by the DEM at every sub-step); particle-wall conduction |change of the
+    //  walls' heat| per CFD step
+    struct heatBudget
+    {
+        scalar convection = 0, conduction = 0, wallConduction = 0;
+        bool conductionOn = false;
+    };
+    heatBudget budget() const;
 
     //- Particle statistics for bed.dat
     struct bedStatistics
