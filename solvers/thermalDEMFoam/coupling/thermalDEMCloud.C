@@ -55,6 +55,18 @@ Value selectFrom
     return models.select(name);   // not reached
 }
 
+// A field of the cloud at the current time, computed (not read), written when it means
+// something for this run.
+Foam::IOobject fieldIO(const Foam::fvMesh& mesh, const Foam::word& name, bool write)
+{
+    return Foam::IOobject
+    (
+        name, mesh.time().timeName(), mesh, Foam::IOobject::NO_READ,
+        write ? Foam::IOobject::AUTO_WRITE : Foam::IOobject::NO_WRITE
+    );
+}
+
+
 // Fluid fraction on the boundary: zeroGradient on walls (the bed touches them); 1 on inlets
 // and outlets, which lie outside the bed, so that a velocity given there is the superficial
 // velocity (alphaPhi = phi). Constraint patches (processor, empty) take their own type.
@@ -100,55 +112,35 @@ Foam::thermalDEMCloud::thermalDEMCloud
     ),
     alpha_
     (
-        IOobject
-        (
-            "alpha", mesh_.time().timeName(), mesh_, IOobject::NO_READ,
-            active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
-        ),
+        fieldIO(mesh_, "alpha", active_),
         mesh_,
         dimensionedScalar("one", dimless, 1),
         alphaPatchTypes(U.mesh())
     ),
     Kd_
     (
-        IOobject
-        (
-            "dragCoefficient", mesh_.time().timeName(), mesh_, IOobject::NO_READ,
-            active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
-        ),
+        fieldIO(mesh_, "dragCoefficient", active_),
         mesh_,
         dimensionedScalar(dimDensity/dimTime, Zero),
         zeroGradientFvPatchScalarField::typeName
     ),
     Fd_
     (
-        IOobject
-        (
-            "dragSource", mesh_.time().timeName(), mesh_, IOobject::NO_READ,
-            active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
-        ),
+        fieldIO(mesh_, "dragSource", active_),
         mesh_,
         dimensionedVector(dimForce/dimVolume, Zero),
         zeroGradientFvPatchVectorField::typeName
     ),
     KT_
     (
-        IOobject
-        (
-            "heatExchangeCoefficient", mesh_.time().timeName(), mesh_, IOobject::NO_READ,
-            active_ && T_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
-        ),
+        fieldIO(mesh_, "heatExchangeCoefficient", active_ && T_),
         mesh_,
         dimensionedScalar(dimPower/dimVolume/dimTemperature, Zero),
         zeroGradientFvPatchScalarField::typeName
     ),
     KTTp_
     (
-        IOobject
-        (
-            "particleHeatSource", mesh_.time().timeName(), mesh_, IOobject::NO_READ,
-            active_ && T_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
-        ),
+        fieldIO(mesh_, "particleHeatSource", active_ && T_),
         mesh_,
         dimensionedScalar(dimPower/dimVolume, Zero),
         zeroGradientFvPatchScalarField::typeName
