@@ -708,13 +708,17 @@ void Foam::thermalDEMCloud::locate()
     }
     clock_.stop();
 
-    if (nOutside)
+    // collective: every rank writes its state and stops together (a rank stopping alone
+    // would leave the others waiting in the next exchange)
+    const label nOutsideAll = returnReduce(nOutside, sumOp<label>());
+    if (nOutsideAll)
     {
         const word written = writeBeforeStop();
         FatalErrorInFunction
-            << nOutside << " particles are outside the mesh at t = "
-            << mesh_.time().timeName() << " (first ids:" << first.str().c_str() << ")."
-            << nl << "    " << written << nl << exit(FatalError);
+            << nOutsideAll << " particles are outside the mesh at t = "
+            << mesh_.time().timeName() << " (first ids:" << first.str().c_str()
+            << (Pstream::parRun() ? " on this rank" : "") << ")." << nl << "    " << written
+            << nl << exit(FatalError);
     }
 }
 
@@ -786,12 +790,13 @@ void Foam::thermalDEMCloud::voidFraction()
     for (double& e : eps_) e = std::max(e, double(alphaMin_));
     clock_.stop();
 
-    if (aMin < alphaMin_)
+    if (returnReduce(aMin, minOp<scalar>()) < alphaMin_)        // collective, as in locate()
     {
         const word written = writeBeforeStop();
         FatalErrorInFunction
-            << "fluid fraction " << aMin << " in cell " << cMin << " at "
-            << mesh_.C()[cMin] << " is below alphaMin " << alphaMin_
+            << "fluid fraction " << returnReduce(aMin, minOp<scalar>()) << " (on this rank "
+            << aMin << " in cell " << cMin << " at "
+            << (cMin >= 0 ? mesh_.C()[cMin] : point::zero) << ") is below alphaMin " << alphaMin_
             << " (constant/thermalDEMProperties) at t = " << mesh_.time().timeName() << nl
             << "    Use larger cells or cellVoidFraction divided. " << written << nl
             << exit(FatalError);
