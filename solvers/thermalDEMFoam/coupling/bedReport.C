@@ -129,7 +129,7 @@ void Foam::bedReport::printBudget(const thermalDEMCloud& cloud, Ostream& os)
                  total > 0 ? 100*r.heat/total : 0.0);
         os << line << nl;
     }
-    const phaseClock& clock = const_cast<thermalDEMCloud&>(cloud).clock();
+    const phaseClock& clock = cloud.clock();
     scalar seconds = 0;
     for (int p = 0; p < phaseClock::nPhases; ++p) seconds += clock.seconds(phaseClock::phase(p));
     if (seconds > 0)

@@ -223,6 +223,7 @@ public:
     const volScalarField& KTTp() const { return KTTp_; }
     const thermalDEM::System& system() const { return *sys_; }
     phaseClock& clock() { return clock_; }
+    const phaseClock& clock() const { return clock_; }
     //- Heat convected to the particles, all ranks [J] (collective in parallel)
     scalar heatToParticles() const { return returnReduce(heatToParticles_, sumOp<scalar>()); }
     label nParticles() const { return active_ ? label(sys_->particles().nOwned) : 0; }
