@@ -63,6 +63,7 @@ ParticleCellMap centre(const SphereSet& p, const CellLocator& locate)
             m.cell.push_back(c);
             m.weight.push_back(1.0);
         }
+        m.inside.push_back(c >= 0 ? 1u : 0u);
         m.offset.push_back(m.cell.size());
     }
     return m;
@@ -101,6 +102,7 @@ ParticleCellMap divided(const SphereSet& p, const CellLocator& locate)
             m.weight.push_back(w * static_cast<double>(e - k));
             k = e;
         }
+        m.inside.push_back(static_cast<unsigned>(hits.size()));
         m.offset.push_back(m.cell.size());
     }
     return m;

@@ -37,6 +37,11 @@ struct ParticleCellMap
     std::vector<std::size_t> offset;  // size n + 1
     std::vector<long> cell;
     std::vector<double> weight;       // per particle, sums to 1 (or the particle has no pair)
+    // Per particle: how many of its sample points the locator found (centre: 0 or 1;
+    // divided: 0..29). weight[k] * inside[i] is the number of points in cell[k]: a caller that
+    // sees only part of the mesh (one rank of a decomposed case) can renormalise with the
+    // count over all parts.
+    std::vector<unsigned> inside;
 };
 
 ParticleCellMap centre(const SphereSet& particles, const CellLocator& locate);

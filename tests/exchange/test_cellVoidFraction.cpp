@@ -143,6 +143,36 @@ TEST(CellMapping, pointsOutsideTheMeshGiveTheirShareToTheRest)
     EXPECT_TRUE(centre({out, r}, grid).cell.empty());
 }
 
+TEST(CellMapping, partsOfTheMeshRenormalisedByTheTotalCountGiveTheWholeMap)
+{
+    // A particle in the corner of a 2 x 2 x 2 grid, partly outside it (x < -1e-2): mapped on
+    // the whole grid, and on its two halves y < 0 and y >= 0 separately (as two ranks of a
+    // decomposed case see their cells only). Each half's weights times its count of inside
+    // points over the two halves' total give the whole grid's weights, to round-off.
+    const Grid grid{-1e-2, 1e-2, 2};
+    const std::vector<Vector> x{{-9.5e-3, 3e-4, 5e-3}};
+    const std::vector<double> r{1e-3};
+    auto half = [&](bool left)
+    {
+        return [&grid, left](const Vector& q) -> long
+        { return (q[1] < 0.0) == left ? grid(q) : -1; };
+    };
+    const auto whole = divided({x, r}, grid);
+    const auto a = divided({x, r}, half(true));
+    const auto b = divided({x, r}, half(false));
+    ASSERT_EQ(whole.inside.size(), 1u);
+    EXPECT_EQ(a.inside[0] + b.inside[0], whole.inside[0]);
+    EXPECT_LT(whole.inside[0], 29u);        // some points are beyond x = -1e-2
+    EXPECT_GT(b.inside[0], 0u);             // and some in the other half
+    std::vector<double> w(8, 0.0), wWhole(8, 0.0);
+    for (const auto* m : {&a, &b})
+        for (std::size_t k = 0; k < m->cell.size(); ++k)
+            w[m->cell[k]] += m->weight[k] * m->inside[0] / whole.inside[0];
+    for (std::size_t k = 0; k < whole.cell.size(); ++k) wWhole[whole.cell[k]] = whole.weight[k];
+    for (int c = 0; c < 8; ++c) EXPECT_NEAR(w[c], wWhole[c], 1e-15) << "cell " << c;
+    EXPECT_EQ(centre({x, r}, half(true)).inside[0] + centre({x, r}, half(false)).inside[0], 1u);
+}
+
 TEST(CellMapping, badInput)
 {
     try
