@@ -3,21 +3,23 @@
 
     chart.py [--work DIR] [--out DIR]
 
-Errors of a variant against the reference, on a common time grid (every 0.01 s up to the
-sweep's end; the curves are interpolated linearly), as RMS differences of the normalised
+Errors of a variant against the reference, on a common time grid (every 0.01 s from 0.01 s
+to the sweep's end; the curves are interpolated linearly), as RMS differences of the normalised
 temperature theta = (T - T0)/(Tin - T0) (seed eq. 16; T0 = 25 C, Tin = 100 C, so 0.01 is
 0.75 K):
+    err_outlet   fluid T at the outlet (surfaceFieldValue outletT, areaAverage of T on patch
+                 outlet), RMS over the whole span (the heat reaches the outlet after ~3 s)
+    err_t50      |t50 - t50_ref|, t50 the first time the outlet theta reaches 0.5 (linear
+                 interpolation of the written curve) [s]: a second, less noisy measure
     err_Tp       mean particle temperature (bed.dat, Tp_mean)
-    err_bedExit  fluid T on the plane y = 0.1215 m just above the settled bed (the fluid
-                 leaving the bed; what the outlet sees ~3 s later)
-    err_monitor  fluid T on the flagship's monitor plane y = 0.2015 m
-    err_outlet   fluid T at the outlet (surfaceFieldValue outletT; still 25 C in a short run,
-                 so ~0: listed for completeness)
-    err          max(err_Tp, err_bedExit): the error the chart's Pareto front is drawn for
-Cost: cpu, the solver's ExecutionTime [s] (CPU time of the process; on a shared machine the
-wall time, clock = ClockTime, depends on what else runs; both are in the CSV).
-Writes <out>/speedAccuracy.csv, speedAccuracy.png (error vs CPU time, log-log, Pareto front),
-curves.png (the curves themselves).
+    err_bedExit, err_monitor  fluid T on the planes y = 0.1215 m / the flagship's monitor plane
+                 y = 0.2015 m (in the CSV only, where the run wrote them)
+Cost: cpu, the solver's ExecutionTime [s] (CPU time of the process; clock = ClockTime, the
+wall time, is in the CSV too).
+Noise floor: the same measures between flagship_N201 (the flagship with a 0.5 % shorter DEM
+step) and the flagship.
+Writes <out>/speedAccuracy.csv, speedAccuracy.png (error vs CPU time, log-log, Pareto front,
+noise floor; outlet RMS, outlet t50 and Tp_mean), curves.png (the curves themselves).
 """
 import argparse, csv, glob, json, os
 import numpy as np
@@ -47,7 +49,8 @@ def load(path, col=1):
 def curves(res):
     return dict(Tp=load(os.path.join(res, "bed.dat"), 1),
                 bedExit=load(os.path.join(res, "bedExitT.dat")),
-                monitor=load(os.path.join(res, "monitorT.dat")),
+                monitor=load(os.path.join(res, "monitorT.dat")) if os.path.exists(
+                    os.path.join(res, "monitorT.dat")) else load(os.path.join(res, "monitorHighT.dat")),
                 outlet=load(os.path.join(res, "outletT.dat")),
                 porosity=load(os.path.join(res, "bed.dat"), 4))
 
@@ -56,6 +59,18 @@ def theta(c, grid):
     if c is None or len(c) < 2 or c[-1, 0] < grid[-1] - 1e-9:
         return None
     return (np.interp(grid, c[:, 0], c[:, 1]) - T0) / (TIN - T0)
+
+
+def t50(c, level=0.5):
+    """First time the outlet theta reaches level (linear interpolation), None if never."""
+    if c is None or len(c) < 2:
+        return None
+    th = (c[:, 1] - T0) / (TIN - T0)
+    k = np.nonzero(th >= level)[0]
+    if len(k) == 0 or k[0] == 0:
+        return None
+    i = k[0]
+    return float(c[i - 1, 0] + (level - th[i - 1]) * (c[i, 0] - c[i - 1, 0]) / (th[i] - th[i - 1]))
 
 
 def pareto(points, ctol=1.15, etol=1.05):
@@ -91,6 +106,7 @@ def main():
     grid = np.arange(0.01, end + 1e-9, 0.01)
     rc = curves(ref["dir"])
     rth = {k: theta(rc[k], grid) for k in ["Tp", "bedExit", "monitor", "outlet"]}
+    rt50 = t50(rc["outlet"])
     rows = []
     for m in metas:
         row = dict(name=m["name"], group=m["group"], E=m["E"], softening=6.9e10 / m["E"],
@@ -113,17 +129,21 @@ def main():
                 th = theta(c[k], grid)
                 row["err_" + k] = (float(np.sqrt(np.mean((th - rth[k]) ** 2)))
                                    if th is not None and rth[k] is not None else None)
-            row["err"] = max(row["err_Tp"], row["err_bedExit"])
+            row["t50"] = t50(c["outlet"])
+            row["err_t50"] = (abs(row["t50"] - rt50) if row["t50"] is not None
+                              and rt50 is not None else None)
             row["theta_Tp_end"] = float(theta(c["Tp"], grid)[-1])
-            row["theta_bedExit_end"] = float(theta(c["bedExit"], grid)[-1])
+            row["theta_outlet_end"] = float(theta(c["outlet"], grid)[-1])
         rows.append(row)
     order = {n: i for i, n in enumerate(["reference", "flagship"])}
     rows.sort(key=lambda r: (order.get(r["name"], 2), r["group"], r["cpu"] or 0))
     keys = ["name", "group", "softening", "E", "conductionCorrection", "cellVoidFraction",
             "deltaT", "demDeltaT", "N", "advisorLimit", "mesh", "end", "ok", "cpu", "clock",
-            "phaseTotal", "DEMshare", "err", "err_Tp", "err_bedExit", "err_monitor",
-            "err_outlet", "theta_Tp_end", "theta_bedExit_end", "pareto_Tp", "pareto_bedExit", "note"]
-    var = [r for r in rows if r["group"] not in ("reference", "noise") and r.get("err") is not None]
+            "phaseTotal", "DEMshare", "err_outlet", "t50", "err_t50", "err_Tp", "err_bedExit",
+            "err_monitor", "theta_outlet_end", "theta_Tp_end", "pareto_outlet", "pareto_t50",
+            "pareto_Tp", "note"]
+    var = [r for r in rows if r["group"] not in ("reference", "noise")
+           and r.get("err_outlet") is not None]
     # the noise floor: the distance between the flagship and its twin with a 0.5 % shorter DEM
     # step (flagship_N201), two equally good runs that part because the bed is chaotic
     noise = None
@@ -133,13 +153,17 @@ def main():
         cf, cn = curves(mf["dir"]), curves(mn["dir"])
         noise = dict(name="%s vs flagship" % mn["name"])
         for k in ["Tp", "bedExit", "monitor", "outlet"]:
-            noise["err_" + k] = float(np.sqrt(np.mean((theta(cn[k], grid) - theta(cf[k], grid)) ** 2)))
-        noise["err"] = max(noise["err_Tp"], noise["err_bedExit"])
+            a_, b_ = theta(cn[k], grid), theta(cf[k], grid)
+            noise["err_" + k] = (float(np.sqrt(np.mean((a_ - b_) ** 2)))
+                                 if a_ is not None and b_ is not None else None)
+        tn, tf = t50(cn["outlet"]), t50(cf["outlet"])
+        noise["err_t50"] = abs(tn - tf) if tn is not None and tf is not None else None
         rows.append(dict(name="noiseFloor", group="noise", ok=True, cpu=None, clock=None,
                          note="RMS difference flagship_N201 - flagship (not vs the reference)",
                          **{k: v for k, v in noise.items() if k.startswith("err")}))
-    for key in ["err_Tp", "err_bedExit"]:
-        front = [var[i]["name"] for i in pareto([(r["cpu"], r[key]) for r in var])]
+    for key in ["err_outlet", "err_t50", "err_Tp"]:
+        vk = [r for r in var if r.get(key) is not None]
+        front = [vk[i]["name"] for i in pareto([(r["cpu"], max(r[key], 1e-5)) for r in vk])]
         for r in rows:
             r["pareto_" + key[4:]] = "yes" if r["name"] in front else ""
     csvPath = os.path.join(a.out, "speedAccuracy.csv")
@@ -156,29 +180,36 @@ def main():
               "E/ZhouYuZulli": ("s", "tab:blue"), "E/Morris": ("^", "tab:green"),
               "coupling N": ("D", "tab:purple"), "void fraction": ("P", "tab:orange"),
               "mesh": ("X", "tab:brown"), "combined": ("h", "tab:olive")}
-    fig, axs = plt.subplots(1, 2, figsize=(15, 8))
-    for ax, key, title in [(axs[0], "err_Tp", "mean particle temperature (bed.dat Tp_mean)"),
-                           (axs[1], "err_bedExit", "fluid T leaving the bed (plane y = 0.1215 m)")]:
+    fig, axs = plt.subplots(1, 3, figsize=(20, 8))
+    for ax, key, title in [(axs[0], "err_outlet", "outlet T: RMS of theta over 0-%g s" % end),
+                           (axs[1], "err_t50", "outlet T: |t50 - t50_ref| [s], theta = 0.5"),
+                           (axs[2], "err_Tp", "mean particle temperature (bed.dat Tp_mean)")]:
+        vk = [r for r in var if r.get(key) is not None]
         for g in groups:
-            pts = [r for r in var if r["group"] == g]
+            pts = [r for r in vk if r["group"] == g]
             mk, col = marker.get(g, ("v", "grey"))
             ax.scatter([r["cpu"] for r in pts], [max(r[key], 1e-5) for r in pts], marker=mk,
                        color=col, s=140 if g == "flagship" else 60, label=g, zorder=3)
             for r in pts:
                 ax.annotate(r["name"].replace("_ZhouYuZulli", "_ZYZ"), (r["cpu"], max(r[key], 1e-5)),
                             fontsize=7, xytext=(4, 3), textcoords="offset points")
-        fr = [var[i] for i in pareto([(r["cpu"], r[key]) for r in var])]
+        fr = [vk[i] for i in pareto([(r["cpu"], max(r[key], 1e-5)) for r in vk])]
         ax.step([r["cpu"] for r in fr], [max(r[key], 1e-5) for r in fr], where="post",
                 color="k", lw=1, ls="--", label="Pareto front", zorder=2)
-        if noise:
-            ax.axhline(noise[key], color="tab:gray", lw=1, ls="-.",
+        if noise and noise.get(key) is not None:
+            ax.axhline(max(noise[key], 1e-5), color="tab:gray", lw=1, ls="-.",
                        label="noise floor (%s)" % noise["name"])
         ax.axvline(ref["cpu"], color="grey", lw=0.8, ls=":")
         ax.text(ref["cpu"], 0.5, "reference (%.0f s CPU)" % ref["cpu"], rotation=90, fontsize=8,
                 va="center", ha="right", color="grey", transform=ax.get_xaxis_transform())
+        if not vk:
+            ax.text(0.5, 0.5, "no variant has this measure", ha="center",
+                    transform=ax.transAxes)
+            continue
         ax.set_xscale("log"); ax.set_yscale("log")
         ax.set_xlabel("CPU time of the run [s] (solver ExecutionTime, %g s of heating)" % end)
-        ax.set_ylabel("RMS error of theta = (T - T0)/(Tin - T0) vs reference")
+        ax.set_ylabel("|t50 - t50 of the reference| [s]" if key == "err_t50" else
+                      "RMS error of theta = (T - T0)/(Tin - T0) vs reference")
         ax.set_title(title)
         ax.grid(True, which="both", alpha=0.3)
     axs[0].legend(fontsize=8, loc="best")
@@ -191,28 +222,39 @@ def main():
     fig.tight_layout(rect=(0, 0.03 + 0.018 * len(failed), 1, 1))
     fig.savefig(os.path.join(a.out, "speedAccuracy.png"), dpi=72)
 
-    fig, axs = plt.subplots(1, 3, figsize=(18, 5))
-    for m in [ref] + [m for m in metas if m["ok"] and m["name"] != "reference"]:
+    fig, axs = plt.subplots(1, 3, figsize=(18, 5.5))
+    others = [m for m in metas if m["ok"] and m["name"] != "reference"]
+    cmap = plt.get_cmap("tab20")
+    for i, m in enumerate([ref] + others):
         c = curves(m["dir"])
-        kw = dict(lw=2.5, color="k") if m["name"] == "reference" else dict(lw=0.8)
-        for ax, k in zip(axs, ["Tp", "bedExit", "porosity"]):
-            if c[k] is not None:
-                y = c[k][:, 1] if k == "porosity" else (c[k][:, 1] - T0) / (TIN - T0)
-                ax.plot(c[k][:, 0], y, label=m["name"], **kw)
-    for ax, t in zip(axs, ["theta of mean particle T", "theta of fluid T at y = 0.1215 m",
-                           "mean particle void fraction"]):
+        kw = (dict(lw=2.5, color="k") if m["name"] == "reference" else
+              dict(lw=0.9, color=cmap(i % 20), ls="--" if i >= 20 else "-"))
+        if c["outlet"] is not None:
+            th = (c["outlet"][:, 1] - T0) / (TIN - T0)
+            axs[0].plot(c["outlet"][:, 0], th, label=m["name"], **kw)
+            if m["name"] != "reference" and theta(c["outlet"], grid) is not None:
+                axs[1].plot(grid, theta(c["outlet"], grid) - rth["outlet"], **kw)
+        if c["Tp"] is not None:
+            axs[2].plot(c["Tp"][:, 0], (c["Tp"][:, 1] - T0) / (TIN - T0), **kw)
+    axs[0].set_xlim(max(0, end - 2.5), end)
+    axs[1].set_xlim(max(0, end - 2.5), end)
+    axs[0].axhline(0.5, color="grey", lw=0.6, ls=":")
+    for ax, t in zip(axs, ["theta of the outlet T (reference: thick black)",
+                           "outlet theta minus the reference's", "theta of the mean particle T"]):
         ax.set_xlabel("t [s]"); ax.set_title(t); ax.grid(alpha=0.3)
-    axs[2].legend(fontsize=6, ncol=2)
+    axs[0].legend(fontsize=6, ncol=2, loc="upper left")
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "curves.png"), dpi=55)
 
-    print("%-24s %-14s %8s %8s %9s %9s %9s %s" % ("variant", "group", "cpu[s]", "clock[s]",
-                                                   "err", "err_Tp", "err_exit", "pareto Tp/exit"))
+    print("%-30s %-14s %7s %7s %9s %7s %9s %9s %s" % ("variant", "group", "cpu[s]", "clock",
+          "err_out", "t50", "err_t50", "err_Tp", "pareto out/t50/Tp"))
     for r in rows:
         f = lambda x: "%9.2e" % x if isinstance(x, float) else "%9s" % "-"
-        print("%-24s %-14s %8.0f %8.0f %s %s %s %s" % (r["name"], r["group"], r["cpu"] or 0,
-              r["clock"] or 0, f(r.get("err")), f(r.get("err_Tp")), f(r.get("err_bedExit")),
-              "%s/%s" % (r.get("pareto_Tp", ""), r.get("pareto_bedExit", ""))))
+        print("%-30s %-14s %7.0f %7.0f %s %7s %s %s %s" % (r["name"], r["group"], r["cpu"] or 0,
+              r["clock"] or 0, f(r.get("err_outlet")),
+              "%.3f" % r["t50"] if r.get("t50") else "-", f(r.get("err_t50")),
+              f(r.get("err_Tp")), "%s/%s/%s" % (r.get("pareto_outlet", ""),
+                                               r.get("pareto_t50", ""), r.get("pareto_Tp", ""))))
         if r.get("note"):
             print("    " + r["note"])
     print("chart.py: wrote %s, speedAccuracy.png, curves.png" % csvPath)

@@ -37,8 +37,39 @@ def V(name, group, **kw):
     return d
 
 
+def outletVariants():
+    """--set outlet: the sweep long enough for the outlet curve (--end 5), one at a time, in
+    the order they run (most telling first). The reference is 100x softer than aluminium (10x
+    stiffer than the 10x-softened one of the short sweeps would cost ~10x the flagship here)."""
+    v = [V("flagship", "flagship"),                                  # also the timing run
+         V("reference", "reference", E=6.9e8, dt=5e-4, demDeltaT=None),
+         V("flagship_N201", "noise", demDeltaT=1e-3 / 201),
+         V("E1000x_ZhouYuZulli", "E/ZhouYuZulli", E=6.9e7, demDeltaT=None),
+         V("E10000x_ZhouYuZulli_halfDemDt", "E/ZhouYuZulli", E=6.9e6, demDeltaT=None,
+           demFraction=0.5),
+         V("E2300x_none", "E/none", corr="none"),
+         V("E2300x_Morris", "E/Morris", corr="Morris"),
+         V("dt2e-3", "coupling N", dt=2e-3),
+         V("dt5e-4", "coupling N", dt=5e-4),
+         V("mesh9x125", "mesh", mesh=(9, 125)),
+         # centre stopped at t = 0 on 3 mm cells and at 0.058 s on 6 mm cells with alphaMin 0.2
+         # in the short sweeps: one more attempt, with the 2D fluid
+         V("centre_mesh9x125_alphaMin0.2", "void fraction", cvf="centre", mesh=(9, 125),
+           alphaMin=0.2),
+         V("E100x_ZhouYuZulli", "E/ZhouYuZulli", E=6.9e8, demDeltaT=None),
+         V("mesh12x175", "mesh", mesh=(12, 175))]
+    for E, tag in [(6.9e7, "E1000x"), (6.9e6, "E10000x"), (6.9e8, "E100x")]:
+        for corr in ["none", "Morris"]:
+            kw = dict(demFraction=0.5) if E == 6.9e6 else {}
+            v.append(V("%s_%s%s" % (tag, corr, "_halfDemDt" if kw else ""), "E/" + corr, E=E,
+                       corr=corr, demDeltaT=None, **kw))
+    return v
+
+
 def variants(which):
     """In the order they run (most telling first, so a sweep cut short still has a chart)."""
+    if which == "outlet":
+        return outletVariants()
     v = []
     # reference: the stiffest modulus affordable (10x softer than aluminium's 69 GPa, 230x
     # stiffer than the flagship's), half the flagship's CFD step, the DEM step at the advisor's
@@ -154,7 +185,9 @@ def makeCase(work, case, v, end, demDeltaT):
     setEntry(case, cd, "writeInterval", "%.12g" % end)    # fields only at the end
     # the curves: every CFD step (interpolated onto a common time grid by chart.py)
     setEntry(case, cd, "functions/outletT/writeInterval", "1")
-    setEntry(case, cd, "functions/monitorT/writeInterval", "1")
+    # (the flagship's monitor planes monitorLow/monitorHigh, if any, inherit it: $outletT)
+    if "monitorT" in open(os.path.join(case, cd)).read():
+        setEntry(case, cd, "functions/monitorT/writeInterval", "1")
     # T on a plane just above the settled bed (top 0.104 m), mid-cell of the flagship mesh:
     # the fluid leaving the bed, which reaches the outlet (0.75 m) only after ~3 s
     p = os.path.join(case, cd)
@@ -253,6 +286,8 @@ def runVariant(work, v, end, solver):
     for src, dst in [("postProcessing/thermalDEM/0/bed.dat", "bed.dat"),
                      ("postProcessing/outletT/0/surfaceFieldValue.dat", "outletT.dat"),
                      ("postProcessing/monitorT/0/surfaceFieldValue.dat", "monitorT.dat"),
+                     ("postProcessing/monitorLow/0/surfaceFieldValue.dat", "monitorLowT.dat"),
+                     ("postProcessing/monitorHigh/0/surfaceFieldValue.dat", "monitorHighT.dat"),
                      ("postProcessing/bedExitT/0/surfaceFieldValue.dat", "bedExitT.dat")]:
         if os.path.exists(os.path.join(case, src)):
             shutil.copy(os.path.join(case, src), os.path.join(res, dst))
@@ -273,11 +308,14 @@ def main():
     ap.add_argument("--work", default=os.path.join(HERE, "run"))
     ap.add_argument("--end", type=float, default=1.0)
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--set", default="full", choices=["reduced", "full"])
+    ap.add_argument("--set", default="full", choices=["reduced", "full", "outlet"])
     ap.add_argument("--only", default="")
     ap.add_argument("--list", action="store_true")
-    ap.add_argument("--solver", default=shutil.which("thermalDEMFoam") or "",
-                    help="the binary to copy (once) into <work>/bin; default: thermalDEMFoam on PATH")
+    ap.add_argument("--binary", "--solver", dest="solver",
+                    default=os.path.normpath(os.path.join(HERE, "..", "..", "build", "bin",
+                                                          "thermalDEMFoam")),
+                    help="the solver binary to copy (once per sweep) into <work>/bin; default: "
+                         "build/bin/thermalDEMFoam of this repository")
     a = ap.parse_args()
     vs = variants(a.set)
     if a.only:
@@ -297,7 +335,7 @@ def main():
         os.makedirs(os.path.join(work, "bin"), exist_ok=True)
         src = a.solver
         if not src or not os.path.exists(src):
-            sys.exit("sweep.py: no solver binary %r (source etc/bashrc, or --solver)" % src)
+            sys.exit("sweep.py: no solver binary %r (--binary)" % src)
         shutil.copy2(src, os.path.join(work, "bin", "thermalDEMFoam"))
         with open(os.path.join(work, "template", "ORIGIN"), "w") as f:
             f.write("copied %s from %s and %s\n" % (time.ctime(), FLAGSHIP, src))
