@@ -105,6 +105,7 @@ int main(int argc, char *argv[])
     }
 
     cloud.clock().print(Info);
+    cloud.printCommunication(Info);
     bed.printBudget(cloud, Info);
     Info<< "End\n" << endl;
 

@@ -62,3 +62,9 @@ thermalDEM_add_case_test(parallelBed.fill PROCS 2
 # the flagship's short variant (1.5 s of heating, in the tutorial's own run.short folder)
 thermalDEM_add_case_test(tutorial.liquidFluidizedBedHeating.short
     COMMAND ${PROJECT_SOURCE_DIR}/tutorials/liquidFluidizedBedHeating/Allrun.short)
+# ... and on 2 ranks against it (issue 7): check.py on the decomposed run, compare.py's curves
+thermalDEM_add_case_test(tutorial.liquidFluidizedBedHeating.parallel PROCS 2
+    COMMAND ${PROJECT_SOURCE_DIR}/tutorials/liquidFluidizedBedHeating/Allrun.parallel)
+set_tests_properties(tutorial.liquidFluidizedBedHeating.short PROPERTIES FIXTURES_SETUP lfbShort)
+set_tests_properties(tutorial.liquidFluidizedBedHeating.parallel PROPERTIES
+    FIXTURES_REQUIRED lfbShort)

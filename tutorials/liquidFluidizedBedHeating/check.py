@@ -12,6 +12,12 @@ Allrun on the full run). Exit status 1 if a check fails. Every bound and its rea
               the same alphaPhi and T as the energy equation. What is left is round-off and
               the T solver's tolerance (1e-12): measured 1e-9 at the first step (small
               totals) and 2e-12 after 1.5 s; the bound 1e-8 keeps a factor 10 on the worst.
+              Decomposed runs (processor* folders): the first step loses 4.8e-6 J (1.1e-6
+              of its heat) at the processor patch, OpenFOAM's TVD limiter (limitedLinear)
+              taking opposite values on the two sides of a face where T is still exactly
+              uniform (its r uses sign(phiN - phiP), +1 for both +0 and -0); upwind closes
+              to 1e-12 there. So in parallel the first step is bounded by FIRST_TOL_PAR and
+              every later step's change of the residual by ENERGY_TOL of the heat in.
   monitor T   (the heat front reaches the outlet only after ~4 s, so the short run watches two
               planes, area averages in postProcessing/monitorLow|monitorHigh)
               y = 0.0315 m, near the distributor: the water there has passed only particles
@@ -38,6 +44,7 @@ Allrun on the full run). Exit status 1 if a check fails. Every bound and its rea
 
     python3 check.py <case>
 """
+import os
 import sys
 
 import lfb
@@ -46,6 +53,7 @@ N_PARTICLES = 2244
 D = 0.0015              # particle diameter = slab thickness [m]
 T_IN, T_0 = 373.15, 298.15
 ENERGY_TOL = 1e-8
+FIRST_TOL_PAR = 1e-5    # first coupling step of a decomposed run, see above
 MONO_TOL = 0.5          # [K] near the distributor
 OUTLET_TOL = 2.0        # [K] at the outlet, see above
 BOUND_TOL = 0.05        # [K]
@@ -101,7 +109,17 @@ def main():
     worst = max(abs(r) for r in rel)
     print('energy: relResidual last %.3g, max |.| %.3g; E_particles %.4g J, E_in %.4g J'
           % (rel[-1], worst, bed['E_particles'][-1], bed['E_in'][-1]))
-    check(worst < ENERGY_TOL, 'energy balance |relResidual| < %g at every step' % ENERGY_TOL)
+    if any(d.startswith('processor') for d in os.listdir(case)):
+        res, Ein = bed['residual'], bed['E_in']
+        later = max(abs(r - res[0]) / abs(e) for r, e in zip(res[1:], Ein[1:]))
+        print('energy (decomposed): first step %.3g J (%.3g of its heat), later steps change '
+              'it by at most %.3g of the heat in' % (res[0], rel[0], later))
+        check(abs(rel[0]) < FIRST_TOL_PAR, 'energy: first step |relResidual| < %g (decomposed)'
+              % FIRST_TOL_PAR)
+        check(later < ENERGY_TOL, 'energy balance closes to %g at every later step' % ENERGY_TOL)
+    else:
+        check(worst < ENERGY_TOL, 'energy balance |relResidual| < %g at every step'
+              % ENERGY_TOL)
 
     def monitor(*names):
         for name in names:

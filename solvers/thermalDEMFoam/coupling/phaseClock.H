@@ -51,6 +51,30 @@ public:
 
     double seconds(phase p) const { return seconds_[p]; }
 
+    // Time inside the phases spent exchanging data between ranks (ghosts, migration, cell-map
+    // sums), waiting for the other ranks included: a part of the phases, not a phase
+    void addCommunication(double s) { communication_ += s; }
+    double communication() const { return communication_; }
+    double total() const
+    {
+        double t = 0;
+        for (double s : seconds_) t += s;
+        return t;
+    }
+
+    // Adds the time from its construction to its destruction to the communication time
+    struct communicationTimer
+    {
+        phaseClock& clock;
+        std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+        explicit communicationTimer(phaseClock& c) : clock(c) {}
+        ~communicationTimer()
+        {
+            clock.addCommunication(std::chrono::duration<double>
+                (std::chrono::steady_clock::now() - t0).count());
+        }
+    };
+
     void print(Ostream& os) const
     {
         double total = 0;
@@ -72,6 +96,7 @@ public:
 private:
 
     std::array<double, nPhases> seconds_{};
+    double communication_ = 0;
     phase current_ = locate;
     std::chrono::steady_clock::time_point t0_;
 };

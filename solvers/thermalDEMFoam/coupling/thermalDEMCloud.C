@@ -729,27 +729,47 @@ void Foam::thermalDEMCloud::voidFraction()
     using namespace thermalDEM::exchange;
     const auto& P = sys_->particles();
     const std::size_t n = P.nOwned;
+    const std::size_t nAll = P.size();          // the owned, then the ghosts
 
-    std::vector<thermalDEM::exchange::Vector> centres(n);
-    for (std::size_t i = 0; i < n; ++i) centres[i] = toArray(P.x[i]);
-    const SphereSet spheres(centres.data(), P.radius.data(), n);
+    std::vector<thermalDEM::exchange::Vector> centres(nAll);
+    for (std::size_t i = 0; i < nAll; ++i) centres[i] = toArray(P.x[i]);
+    const SphereSet spheres(centres.data(), P.radius.data(), nAll);
 
     // The mapping asks for each particle's centre first (then, for divided, its 28 other
-    // points): answer centres from the walk just done, other points by walking from there.
+    // points): answer owned centres from the walk just done, other points by walking from
+    // there. A ghost's centre is in its owner's cells, not here: its points are searched in
+    // the tree until one is found here, then walked from.
     std::size_t next = 0;
     label seed = -1;
     CellLocator locator = [&](const thermalDEM::exchange::Vector& q) -> long
     {
-        if (next < n && q == centres[next])
+        if (next < nAll && q == centres[next])
         {
-            seed = cell_[next++];
-            return seed;
+            seed = next < n ? cell_[next] : -1;
+            ++next;
+            if (seed >= 0) return seed;
         }
         const point x(q[0], q[1], q[2]);
-        label c = seed >= 0 ? search_->findCell(x, seed) : search_->findCell(x, -1);
+        const label c = seed >= 0 ? search_->findCell(x, seed) : search_->findCell(x, -1);
+        if (seed < 0 && next > n) seed = c;
         return c;
     };
     map_ = mapping_(spheres, locator);
+
+    // Across ranks, each particle's points are found by its owner and its ghosts' holders:
+    // renormalise every rank's weights by the particle's count of inside points over all.
+    if (!domains_.empty())
+    {
+        std::vector<double> count(map_.inside.begin(), map_.inside.end());
+        sumFromGhosts(count, 1);
+        copyToGhosts(count, 1);
+        for (std::size_t i = 0; i < nAll; ++i)
+        {
+            if (count[i] <= map_.inside[i]) continue;
+            const double f = map_.inside[i]/count[i];
+            for (std::size_t k = map_.offset[i]; k < map_.offset[i + 1]; ++k) map_.weight[k] *= f;
+        }
+    }
 
     const scalarField& V = mesh_.V();
     const std::vector<double> cellV(V.begin(), V.end());
@@ -769,22 +789,15 @@ void Foam::thermalDEMCloud::voidFraction()
     if (revVoidFraction_)
     {
         // over the owned particles and the ghosts (within the REV of owned ones)
-        std::vector<thermalDEM::exchange::Vector> all(centres);
-        for (std::size_t i = n; i < P.size(); ++i) all.push_back(toArray(P.x[i]));
-        eps_ = revVoidFraction(SphereSet(all.data(), P.radius.data(), P.size()),
-            REVSettings{revRadius_});
+        eps_ = revVoidFraction(spheres, REVSettings{revRadius_});
         eps_.resize(n);
     }
     else
     {
+        eps_ = atParticles(alpha_);
         for (std::size_t i = 0; i < n; ++i)
         {
-            double e = 0;
-            for (std::size_t k = map_.offset[i]; k < map_.offset[i + 1]; ++k)
-            {
-                e += map_.weight[k]*alpha_[map_.cell[k]];
-            }
-            eps_[i] = map_.offset[i + 1] > map_.offset[i] ? e : 1;
+            if (map_.offset[i + 1] == map_.offset[i]) eps_[i] = 1;     // no cell: outside
         }
     }
     for (double& e : eps_) e = std::max(e, double(alphaMin_));
@@ -805,18 +818,34 @@ void Foam::thermalDEMCloud::voidFraction()
 
 
 template<class Type>
-Type Foam::thermalDEMCloud::atParticle
+std::vector<Type> Foam::thermalDEMCloud::atParticles
 (
-    const GeometricField<Type, fvPatchField, volMesh>& f,
-    std::size_t i
+    const GeometricField<Type, fvPatchField, volMesh>& f
 ) const
 {
-    Type v = Zero;
-    for (std::size_t k = map_.offset[i]; k < map_.offset[i + 1]; ++k)
+    // sum of weight x cell value over each particle's cells on this rank, owned and ghosts;
+    // the ghosts' sums are added to their owners'
+    constexpr int w = pTraits<Type>::nComponents;
+    const std::size_t nAll = map_.offset.size() - 1;
+    std::vector<double> v(w*nAll, 0.0);
+    for (std::size_t i = 0; i < nAll; ++i)
     {
-        v += map_.weight[k]*f[map_.cell[k]];
+        Type s = Zero;
+        for (std::size_t k = map_.offset[i]; k < map_.offset[i + 1]; ++k)
+        {
+            s += map_.weight[k]*f[map_.cell[k]];
+        }
+        for (int c = 0; c < w; ++c) v[w*i + c] = component(s, c);
     }
-    return v;
+    sumFromGhosts(v, w);
+
+    const std::size_t n = sys_->particles().nOwned;
+    std::vector<Type> r(n, Zero);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        for (int c = 0; c < w; ++c) setComponent(r[i], c) = v[w*i + c];
+    }
+    return r;
 }
 
 
@@ -831,11 +860,11 @@ void Foam::thermalDEMCloud::exchangeCoefficients(scalar dt)
     h_.assign(n, 0);
 
     const scalar Pr = fluid_.kappa > 0 ? fluid_.rho*fluid_.nu*fluid_.Cp/fluid_.kappa : 1;
+    const std::vector<vector> Uf = atParticles(U_);
     for (std::size_t i = 0; i < n; ++i)
     {
         const double d = 2*P.radius[i];
-        const vector Uf = atParticle(U_, i);
-        const double slip = mag(Uf - toVector(P.v[i]));
+        const double slip = mag(Uf[i] - toVector(P.v[i]));
         const DragInput in{d, eps_[i], slip, fluid_.rho, fluid_.nu};
         P.beta[i] = drag_(in, dragCoeffs_);
         Re_[i] = particleReynolds(in);
@@ -854,21 +883,31 @@ void Foam::thermalDEMCloud::exchangeCoefficients(scalar dt)
     }
     clock_.stop();
 
-    // Cell fields for the fluid equations
+    // Cell fields for the fluid equations, from the owned particles and the ghosts (their
+    // owners' beta, G and T)
     clock_.start(phaseClock::deposit);
+    const std::size_t nAll = map_.offset.size() - 1;
+    std::vector<double> c3(3*nAll, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        c3[3*i] = P.beta[i];
+        c3[3*i + 1] = G_[i];
+        c3[3*i + 2] = P.T[i];
+    }
+    copyToGhosts(c3, 3);
     const scalarField& V = mesh_.V();
     Kd_.primitiveFieldRef() = Zero;
     KT_.primitiveFieldRef() = Zero;
     KTTp_.primitiveFieldRef() = Zero;
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < nAll; ++i)
     {
         for (std::size_t k = map_.offset[i]; k < map_.offset[i + 1]; ++k)
         {
             const label c = map_.cell[k];
             const scalar w = map_.weight[k]/V[c];
-            Kd_[c] += w*P.beta[i];
-            KT_[c] += w*G_[i];
-            KTTp_[c] += w*G_[i]*P.T[i];
+            Kd_[c] += w*c3[3*i];
+            KT_[c] += w*c3[3*i + 1];
+            KTTp_[c] += w*c3[3*i + 1]*c3[3*i + 2];
         }
     }
     // Explicit drag: the impulses of the last DEM sub-steps, with Kd U^n as the counterpart
@@ -904,19 +943,22 @@ void Foam::thermalDEMCloud::evolve(scalar dt)
     auto& P = sys_->particles();
     const std::size_t n = P.nOwned;
     const volVectorField gradp(fvc::grad(p_));
+    const std::vector<vector> Uf = atParticles(U_);
+    const std::vector<vector> gradpf = atParticles(gradp);
+    const std::vector<scalar> Tf = T_ ? atParticles(*T_) : std::vector<scalar>(n, 0);
     for (std::size_t i = 0; i < n; ++i)
     {
-        P.uFluid[i] = toVec3(atParticle(U_, i));
+        P.uFluid[i] = toVec3(Uf[i]);
         // pressure-gradient force with the hydrostatic part: p is kinematic and excludes
         // the hydrostatic head, so the full gradient is rho (grad p + g) (buoyancy)
-        const vector gradP = fluid_.rho*(atParticle(gradp, i) + g_);
+        const vector gradP = fluid_.rho*(gradpf[i] + g_);
         const auto F = thermalDEM::exchange::pressureGradientForce
         (
             2*P.radius[i], {gradP.x(), gradP.y(), gradP.z()}
         );
         P.fExt[i] = {F[0], F[1], F[2]};
         // heat: what the fluid's implicit sink took, KT T - KTTp, particle by particle
-        P.qExt[i] = T_ ? G_[i]*(atParticle(*T_, i) - P.T[i]) : 0;
+        P.qExt[i] = T_ ? G_[i]*(Tf[i] - P.T[i]) : 0;
         heatToParticles_ += P.qExt[i]*dt;
     }
     clock_.stop();
@@ -1030,13 +1072,23 @@ void Foam::thermalDEMCloud::depositImpulses(scalar dt)
     const auto& P = sys_->particles();
     const scalarField& V = mesh_.V();
     Fd_.primitiveFieldRef() = Zero;
+    // the owned particles' impulses, and the ghosts' from their owners
+    const std::size_t nAll = map_.offset.size() - 1;
+    std::vector<double> J(3*nAll, 0.0);
     for (std::size_t i = 0; i < P.nOwned; ++i)
     {
-        const vector J = toVector(P.fluidImpulse[i]);
+        J[3*i] = P.fluidImpulse[i].x;
+        J[3*i + 1] = P.fluidImpulse[i].y;
+        J[3*i + 2] = P.fluidImpulse[i].z;
+    }
+    copyToGhosts(J, 3);
+    for (std::size_t i = 0; i < nAll; ++i)
+    {
+        const vector Ji(J[3*i], J[3*i + 1], J[3*i + 2]);
         for (std::size_t k = map_.offset[i]; k < map_.offset[i + 1]; ++k)
         {
             const label c = map_.cell[k];
-            Fd_[c] -= map_.weight[k]*J/(dt*V[c]);
+            Fd_[c] -= map_.weight[k]*Ji/(dt*V[c]);
         }
     }
     clock_.stop();

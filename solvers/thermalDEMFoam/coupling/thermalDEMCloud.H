@@ -121,7 +121,7 @@ private:
     double wallHeatLast_ = 0;
     scalar lastStepDeltaT_ = 0;       // CFD step of the last evolve() [s]
 
-    phaseClock clock_;
+    mutable phaseClock clock_;      // mutable: const exchanges add their communication time
 
     // Domain decomposition (thermalDEMCloudParallel.C): each rank owns the particles whose
     // centres are in its cells; owned particles within halo_ of a processor patch are copied
@@ -155,6 +155,11 @@ private:
     void updateHalo(scalar dt);
     void exchangeGhosts();
     void refreshGhosts();
+    // Per-particle values (width doubles per particle, indexed like the DEM's arrays) between
+    // owners and their ghosts: copied from each owner to its ghosts, or summed from the ghosts
+    // into their owner. No-ops without neighbours.
+    void copyToGhosts(std::vector<double>& v, int width) const;
+    void sumFromGhosts(std::vector<double>& v, int width) const;
     void migrate();
     void syncGhostHistory();
     void gatherPatch(const polyPatch& pp, pointField& pts, faceList& faces) const;
@@ -187,8 +192,10 @@ private:
     // Steps of a coupling step
     void locate();
     void voidFraction();
+    // A cell field at each owned particle through its cell map, over the ranks: the cells a
+    // particle's volume lies in may be on a neighbour, which holds the particle as a ghost
     template<class Type>
-    Type atParticle(const GeometricField<Type, fvPatchField, volMesh>& f, std::size_t i) const;
+    std::vector<Type> atParticles(const GeometricField<Type, fvPatchField, volMesh>& f) const;
     void exchangeCoefficients(scalar dt);
     void depositImpulses(scalar dt);
 
@@ -224,6 +231,9 @@ public:
     const thermalDEM::System& system() const { return *sys_; }
     phaseClock& clock() { return clock_; }
     const phaseClock& clock() const { return clock_; }
+
+    //- Decomposed runs: the communication time of the phases, slowest and fastest rank
+    void printCommunication(Ostream& os) const;
     //- Heat convected to the particles, all ranks [J] (collective in parallel)
     scalar heatToParticles() const { return returnReduce(heatToParticles_, sumOp<scalar>()); }
     label nParticles() const { return active_ ? label(sys_->particles().nOwned) : 0; }

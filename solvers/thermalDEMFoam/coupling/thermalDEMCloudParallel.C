@@ -36,14 +36,16 @@
     the sender's particles keep their history (the neighbour list carries
     history by gid over rebuilds).
 
-    Fields: with cellVoidFraction centre every particle's volume, drag and
-    heat go to the cell of its centre, which its owner holds: exact. With
-    divided, the points of a particle that fall in a neighbour's cells give
-    their share to its points in the owner's cells (the library's rule for
-    points outside the mesh): volume, momentum and heat are conserved, moved by
-    less than a radius to the owner's side of the processor boundary (an
-    approximation within one radius of processor patches). REV void fractions
-    see the ghosts: exact.
+    Fields: each rank maps its owned particles and its ghosts to its own cells
+    (centre or divided), so a particle's volume, drag and heat reach every
+    cell they lie in, on whichever rank. With divided, points outside the
+    whole mesh give their share to the points inside it (the library's rule),
+    so the weights are renormalised with each particle's count of inside
+    points summed over its owner and ghosts. Values at a particle (fluid
+    fraction, U, grad p, T) are summed over the same ranks; the coefficients
+    and impulses deposited are copied from the owner to its ghosts. Both are
+    point to point with the ghost exchange's sizes (copyToGhosts,
+    sumFromGhosts): the same map and sums as serial, to round-off.
 \*---------------------------------------------------------------------------*/
 
 #include "thermalDEMCloud.H"
@@ -253,6 +255,7 @@ void Foam::thermalDEMCloud::updateHalo(scalar dt)
 
 void Foam::thermalDEMCloud::exchangeGhosts()
 {
+    const phaseClock::communicationTimer timer(clock_);
     auto& P = sys_->particles();
     updateHalo(mesh_.time().deltaTValue());
 
@@ -345,6 +348,7 @@ void Foam::thermalDEMCloud::exchangeGhosts()
 
 void Foam::thermalDEMCloud::refreshGhosts()
 {
+    const phaseClock::communicationTimer timer(clock_);
     // After the drift of a sub-step: the ghosts' x, v (half-step), omega and T from their
     // owners, which have just drifted the same way; the force pass then sees equal states.
     // Point to point, non-blocking, with the sizes fixed at the last ghost exchange (no size
@@ -402,8 +406,92 @@ void Foam::thermalDEMCloud::refreshGhosts()
 }
 
 
+namespace
+{
+// One direction of a per-particle exchange over the neighbour domains: owner to ghosts
+// (each owner's values, in its send order, assigned to the ghosts, in their received order)
+// or ghosts to owner (added). Width doubles per particle; non-blocking point to point with
+// the sizes both sides know from the last ghost exchange.
+template<class Domain>
+void exchangeValues
+(
+    std::vector<double>& v,
+    int width,
+    const std::vector<Domain>& domains,
+    bool toGhosts,
+    int tag
+)
+{
+    using namespace Foam;
+    auto from = [&](const Domain& d) -> const std::vector<std::size_t>&
+        { return toGhosts ? d.send : d.ghost; };
+    auto to = [&](const Domain& d) -> const std::vector<std::size_t>&
+        { return toGhosts ? d.ghost : d.send; };
+
+    std::vector<List<scalar>> sendBuf(domains.size()), recvBuf(domains.size());
+    const label start = UPstream::nRequests();
+    for (std::size_t k = 0; k < domains.size(); ++k)
+    {
+        recvBuf[k].setSize(width*to(domains[k]).size());
+        if (recvBuf[k].empty()) continue;
+        UIPstream::read
+        (
+            UPstream::commsTypes::nonBlocking, domains[k].proc,
+            reinterpret_cast<char*>(recvBuf[k].data()), recvBuf[k].byteSize(), tag
+        );
+    }
+    for (std::size_t k = 0; k < domains.size(); ++k)
+    {
+        List<scalar>& buf = sendBuf[k];
+        buf.setSize(width*from(domains[k]).size());
+        if (buf.empty()) continue;
+        label m = 0;
+        for (std::size_t i : from(domains[k]))
+        {
+            for (int c = 0; c < width; ++c) buf[m++] = v[width*i + c];
+        }
+        UOPstream::write
+        (
+            UPstream::commsTypes::nonBlocking, domains[k].proc,
+            reinterpret_cast<const char*>(buf.cdata()), buf.byteSize(), tag
+        );
+    }
+    UPstream::waitRequests(start);
+    for (std::size_t k = 0; k < domains.size(); ++k)
+    {
+        label m = 0;
+        for (std::size_t i : to(domains[k]))
+        {
+            for (int c = 0; c < width; ++c, ++m)
+            {
+                double& x = v[width*i + c];
+                x = toGhosts ? recvBuf[k][m] : x + recvBuf[k][m];
+            }
+        }
+    }
+}
+} // namespace
+
+
+void Foam::thermalDEMCloud::copyToGhosts(std::vector<double>& v, int width) const
+{
+    if (domains_.empty()) return;
+    const phaseClock::communicationTimer timer(clock_);
+    exchangeValues(v, width, domains_, true, UPstream::msgType() + 8);
+}
+
+
+void Foam::thermalDEMCloud::sumFromGhosts(std::vector<double>& v, int width) const
+{
+    if (domains_.empty()) return;
+    const phaseClock::communicationTimer timer(clock_);
+    exchangeValues(v, width, domains_, false, UPstream::msgType() + 9);
+}
+
+
 void Foam::thermalDEMCloud::migrate()
 {
+    const phaseClock::communicationTimer timer(clock_);
     auto& P = sys_->particles();
     const std::size_t n = P.nOwned;
 
@@ -666,3 +754,18 @@ void Foam::thermalDEMCloud::syncGhostHistory()
 
 
 // ************************************************************************* //
+
+
+void Foam::thermalDEMCloud::printCommunication(Ostream& os) const
+{
+    if (!Pstream::parRun()) return;
+    const scalar c = clock_.communication(), t = clock_.total();
+    const scalar share = t > 0 ? c/t : 0;
+    os  << "thermalDEM: communication (ghost exchange and refresh, migration, cell-map sums;"
+        << " waiting for the other ranks included): " << returnReduce(c, maxOp<scalar>())
+        << " s on the slowest rank, share of the phases' time "
+        << returnReduce(share, minOp<scalar>())*100 << " % to "
+        << returnReduce(share, maxOp<scalar>())*100 << " % over the ranks; particles per rank "
+        << returnReduce(label(sys_->particles().nOwned), minOp<label>()) << " to "
+        << returnReduce(label(sys_->particles().nOwned), maxOp<label>()) << nl << endl;
+}
