@@ -105,7 +105,7 @@ int main(int argc, char *argv[])
     }
 
     cloud.clock().print(Info);
-    cloud.printCommunication(Info);
+    cloud.printResources(Info);
     bed.printBudget(cloud, Info);
     Info<< "End\n" << endl;
 

@@ -9,7 +9,10 @@
 #       Checks: the same particles (count and ids, exact); positions within 1e-9 d and
 #       temperatures within 1e-9 of their rise (the 1e-9; only the order of force and
 #       heat sums differs between the runs); heat conserved in the decomposed run (particles
-#       store what the plate gave, bed.dat residual below 1e-9 relative).
+#       store what the plate gave, bed.dat residual below 1e-9 relative); the contact
+#       histories gathered by reconstructContactHistory are the serial run's: the same
+#       contacts, their states within 1e-9 of the largest (the 1e-9; measured 7e-11:
+#       a spring sums 1000 steps of tangential displacement).
 #   parallelBed.sh heating <workdir>        heatingBed (hot water through 294 settling spheres,
 #       0.1 s) on 1 and 2 ranks, with div(alphaPhi,T) Gauss upwind: the same particles; energy
 #       balance closes to 1e-6 relative, as in serial. (With the case's limitedLinear the 2-rank
@@ -40,7 +43,8 @@ runPar() {  # runPar <case> <nRanks> [decomposePar args]
     local over=""; [ "$n" -gt 2 ] && over="--oversubscribe"
     (cd "$dir" && decomposePar "$@" > log.decomposePar 2>&1 \
         && mpirun $over -np "$n" thermalDEMFoam -parallel > log.thermalDEMFoam 2>&1 \
-        && reconstructPar -latestTime > log.reconstructPar 2>&1) \
+        && reconstructPar -latestTime > log.reconstructPar 2>&1 \
+        && reconstructContactHistory -latestTime >> log.reconstructPar 2>&1) \
         || { tail -30 "$dir"/log.*; exit 1; }
 }
 case $mode in
@@ -57,7 +61,7 @@ dem)
     runPar "$work/parallel" "$n" -time 0.05
     grep -h "contact histories" "$work/parallel/log.thermalDEMFoam" || true
     python3 "$here/parallelBed/compare.py" "$work/serial" "$work/parallel" \
-        --pos 1e-9 --T 1e-9 --heat 1e-9
+        --pos 1e-9 --T 1e-9 --heat 1e-9 --history 1e-9
     ;;
 heating)
     work=$1

@@ -232,8 +232,8 @@ public:
     phaseClock& clock() { return clock_; }
     const phaseClock& clock() const { return clock_; }
 
-    //- Decomposed runs: the communication time of the phases, slowest and fastest rank
-    void printCommunication(Ostream& os) const;
+    //- Peak memory; decomposed runs: per rank, and the communication time of the phases
+    void printResources(Ostream& os) const;
     //- Heat convected to the particles, all ranks [J] (collective in parallel)
     scalar heatToParticles() const { return returnReduce(heatToParticles_, sumOp<scalar>()); }
     label nParticles() const { return active_ ? label(sys_->particles().nOwned) : 0; }

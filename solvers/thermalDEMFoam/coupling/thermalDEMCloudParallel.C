@@ -54,6 +54,7 @@
 #include "labelIOList.H"
 
 #include <algorithm>
+#include <fstream>
 #include <unordered_map>
 
 namespace
@@ -756,16 +757,33 @@ void Foam::thermalDEMCloud::syncGhostHistory()
 // ************************************************************************* //
 
 
-void Foam::thermalDEMCloud::printCommunication(Ostream& os) const
+void Foam::thermalDEMCloud::printResources(Ostream& os) const
 {
-    if (!Pstream::parRun()) return;
+    // peak resident memory of this process (VmHWM of /proc/self/status) [MB]
+    scalar peakMB = 0;
+    {
+        std::ifstream status("/proc/self/status");
+        std::string key;
+        while (status >> key)
+        {
+            if (key == "VmHWM:") { status >> peakMB; peakMB /= 1024; break; }
+        }
+    }
+    const label n = label(sys_->particles().nOwned);
+    if (!Pstream::parRun())
+    {
+        os  << "thermalDEM: peak memory " << peakMB << " MB, " << n << " particles" << nl << endl;
+        return;
+    }
     const scalar c = clock_.communication(), t = clock_.total();
     const scalar share = t > 0 ? c/t : 0;
     os  << "thermalDEM: communication (ghost exchange and refresh, migration, cell-map sums;"
         << " waiting for the other ranks included): " << returnReduce(c, maxOp<scalar>())
         << " s on the slowest rank, share of the phases' time "
         << returnReduce(share, minOp<scalar>())*100 << " % to "
-        << returnReduce(share, maxOp<scalar>())*100 << " % over the ranks; particles per rank "
-        << returnReduce(label(sys_->particles().nOwned), minOp<label>()) << " to "
-        << returnReduce(label(sys_->particles().nOwned), maxOp<label>()) << nl << endl;
+        << returnReduce(share, maxOp<scalar>())*100 << " % over the ranks" << nl
+        << "thermalDEM: peak memory per rank " << returnReduce(peakMB, minOp<scalar>())
+        << " to " << returnReduce(peakMB, maxOp<scalar>()) << " MB, particles per rank "
+        << returnReduce(n, minOp<label>()) << " to " << returnReduce(n, maxOp<label>())
+        << nl << endl;
 }

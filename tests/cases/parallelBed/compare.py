@@ -11,6 +11,10 @@ Prints the measured differences; exits 1 when one exceeds its tolerance:
   --Tmean    max over bed.dat rows of |Tp_mean_par - Tp_mean_ser| / (Tp_mean_ser - Tp_mean_0);
   --heat     max over bed.dat rows of |residual| / max(|E_particles|, |E_in + wall|) in the
              parallel run (heat conservation: what the particles stored is what came in).
+  --history  the contact histories at the last time (<time>/lagrangian/<cloud>/contactHistory,
+             the parallel one gathered by reconstructContactHistory): the same contacts
+             (gid, kind, other, triangle), and max |state_par - state_ser| over the largest
+             |state| of each column below TOL.
 """
 import argparse
 import math
@@ -27,6 +31,7 @@ ap.add_argument('--pos', type=float)
 ap.add_argument('--T', type=float)
 ap.add_argument('--Tmean', type=float)
 ap.add_argument('--heat', type=float)
+ap.add_argument('--history', type=float)
 ap.add_argument('--T0', type=float, default=298.15)
 a = ap.parse_args()
 
@@ -78,5 +83,31 @@ else:
              bp['E_fluid'][-1], bs['E_fluid'][-1], bp['E_in'][-1]))
     if a.heat is not None and not res <= a.heat:
         print('FAIL: energy balance residual above %g' % a.heat); ok = False
+
+
+def history(case):
+    last = foamio.time_dirs(case)[-1]
+    path = os.path.join(case, last, 'lagrangian', 'thermalDEMCloud', 'contactHistory')
+    out = {}
+    with open(path) as f:
+        rows = [line.split() for line in f if line[:1].isdigit()]
+    for r in rows:
+        out[tuple(int(x) for x in r[:4])] = [float(x) for x in r[4:]]
+    return out
+
+
+if a.history is not None:
+    hs, hp = history(a.serial), history(a.parallel)
+    if set(hs) != set(hp):
+        print('FAIL: contact histories: %d contacts serial, %d parallel, %d in both'
+              % (len(hs), len(hp), len(set(hs) & set(hp))))
+        ok = False
+    else:
+        big = [max(abs(v[c]) for v in hs.values()) or 1.0 for c in range(7)]
+        dev = max(abs(hp[k][c] - hs[k][c]) / big[c] for k in hs for c in range(7))
+        print('contact histories: %d contacts in both runs; states differ by at most %.3g of '
+              'the largest' % (len(hs), dev))
+        if not dev <= a.history:
+            print('FAIL: contact states differ by more than %g' % a.history); ok = False
 print('PASS' if ok else 'FAIL')
 sys.exit(0 if ok else 1)
