@@ -41,6 +41,9 @@ endforeach()
 
 # restart (startFrom latestTime) equals the uninterrupted run bit for bit
 thermalDEM_add_case_test(restart COMMAND ${cases}/restart.sh ${work}/restart)
+# ... and decomposed on 2 ranks, restarted from the processor directories (issue 7)
+thermalDEM_add_case_test(restart.parallel PROCS 2
+    COMMAND ${cases}/restart.sh ${work}/restart.parallel parallel)
 
 # verification tutorials, run in a scratch copy
 foreach(tutorial singleParticleHeating packedBedSchumann contactConduction)

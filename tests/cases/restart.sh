@@ -3,10 +3,14 @@
 # (serial): the heatingBed case (settling, contacts with history, convection, conduction)
 # run 0 -> 0.1 s in one go, and 0 -> 0.05 s then 0.05 -> 0.1 s. Every particle file and every
 # fluid field at 0.1 s, written with 17 digits (a double's round trip), must be identical.
-#   restart.sh <workdir>
+#   restart.sh <workdir> [parallel]
+# parallel: the same decomposed on 2 ranks (split in x; particles cross the processor patch
+# as they settle), the restart read from the processor directories; every processor's files
+# compared.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 work=$1
+mode=${2:-serial}
 source "$here/../../etc/bashrc"
 rm -rf "$work"; mkdir -p "$work"
 prep() {
@@ -14,25 +18,45 @@ prep() {
     sed -i 's/^writeInterval .*/writeInterval   0.05;/; s/^writePrecision .*/writePrecision  17;/' \
         "$1/system/controlDict"
     (cd "$1" && blockMesh > log.blockMesh 2>&1)
+    if [ "$mode" = parallel ]; then
+        cp "$here/parallelBed/system/decomposeParDict" "$1/system/"
+        (cd "$1" && decomposePar > log.decomposePar 2>&1)
+    fi
+}
+solve() {  # solve <log>
+    if [ "$mode" = parallel ]; then mpirun -np 2 thermalDEMFoam -parallel > "$1" 2>&1
+    else thermalDEMFoam > "$1" 2>&1; fi
 }
 prep "$work/straight"
-(cd "$work/straight" && thermalDEMFoam > log.thermalDEMFoam 2>&1)
+(cd "$work/straight" && solve log.thermalDEMFoam)
 prep "$work/restarted"
 (cd "$work/restarted" && sed -i 's/^endTime .*/endTime         0.05;/' system/controlDict \
-    && thermalDEMFoam > log.first 2>&1 \
+    && solve log.first \
     && sed -i 's/^endTime .*/endTime         0.1;/' system/controlDict \
-    && thermalDEMFoam > log.second 2>&1)
+    && solve log.second)
 grep "thermalDEM: restor\|thermalDEM: restart" "$work/restarted/log.second" || true
+dirs=.; [ "$mode" = parallel ] && dirs="processor0 processor1"
 status=0; n=0
+for d in $dirs; do
 for f in U p T alpha dragSource lagrangian/thermalDEMCloud/{position,U,omega,T,f,torque,Q,contactHistory}; do
-    a="$work/straight/0.1/$f"; b="$work/restarted/0.1/$f"
+    a="$work/straight/$d/0.1/$f"; b="$work/restarted/$d/0.1/$f"
     [ -f "$a" ] || { echo "FAIL: $a was not written"; status=1; continue; }
     if cmp -s <(sed 1,/^}/d "$a") <(sed 1,/^}/d "$b"); then n=$((n+1)); else
-        echo "FAIL: 0.1/$f differs after the restart"; status=1
+        echo "FAIL: $d/0.1/$f differs after the restart"; status=1
         diff <(sed 1,/^}/d "$a") <(sed 1,/^}/d "$b") | head -4
     fi
 done
-touching=$(awk '/^records/ {print $2}' "$work/straight/0.05/lagrangian/thermalDEMCloud/contactHistory")
+done
+if [ "$mode" = parallel ]; then
+    moved=$(grep "changed rank" "$work/straight/log.thermalDEMFoam" | tail -1 \
+        | sed 's/.*(\([0-9]*\) since.*/\1/')
+    echo "particles that changed rank in the uninterrupted run: ${moved:-0}"
+fi
+touching=0
+for d in $dirs; do
+    h="$work/straight/$d/0.05/lagrangian/thermalDEMCloud/contactHistory"
+    [ -f "$h" ] && touching=$((touching + $(awk '/^records/ {print $2}' "$h")))
+done
 echo "$n files identical; $touching touching contacts carried over the restart"
 [ "${touching:-0}" -gt 0 ] || { echo "FAIL: no contact history to carry (test is vacuous)"; status=1; }
 [ $status = 0 ] && echo "PASS: restarted run equals the uninterrupted run bit for bit"
