@@ -484,6 +484,7 @@ void Foam::thermalDEMCloud::addParticles()
     vectorField x, v, omega;
     scalarField d, T;
     labelList id;
+    bool local = false;         // only this rank's particles read (else keepLocal below)
     const fileName cloudDir =
         mesh_.time().path()/mesh_.time().timeName()/cloud::prefix/cloudName_;
     if (isFile(cloudDir/"positions") || isFile(cloudDir/"coordinates"))
@@ -543,8 +544,8 @@ void Foam::thermalDEMCloud::addParticles()
         const word file = pd.get<word>("positionsFile");
         if (Pstream::parRun())
         {
-            // the undecomposed case's constant/<file>: read whole, then each rank keeps the
-            // particles its cells hold (keepLocal below)
+            // the undecomposed case's constant/<file>, streamed: each rank keeps the
+            // particles its cells hold as it reads, so that no rank holds all of them
             const fileName f = mesh_.time().globalPath()/mesh_.time().constant()/file;
             IFstream is(f);
             if (!is.good())
@@ -554,7 +555,27 @@ void Foam::thermalDEMCloud::addParticles()
             }
             IOobject hdr(file, mesh_.time().constant(), mesh_);
             hdr.readHeader(is);
-            x = vectorField(is);
+            const label nAll = readLabel(is);
+            is.readBegin("positionsFile");
+            DynamicList<point> kept;
+            DynamicList<label> ids;
+            for (label i = 0; i < nAll; ++i)
+            {
+                point p;
+                is >> p;
+                if (search_->findCell(p, -1) >= 0) { kept.append(p); ids.append(i); }
+            }
+            is.readEnd("positionsFile");
+            x.transfer(kept);
+            id.transfer(ids);
+            const label nKept = returnReduce(x.size(), sumOp<label>());
+            if (nKept != nAll)
+            {
+                FatalIOErrorInFunction(pd)
+                    << nKept << " of the " << nAll << " particles of " << f << " were found"
+                    << " in the ranks' cells (a particle outside the mesh, or on a processor"
+                    << " face found by two ranks)" << nl << exit(FatalIOError);
+            }
         }
         else
         {
@@ -563,15 +584,16 @@ void Foam::thermalDEMCloud::addParticles()
                 IOobject(file, mesh_.time().constant(), mesh_, IOobject::MUST_READ)
             );
             x = pos;
+            id = identity(x.size());
         }
         v.setSize(x.size(), Zero);
         omega.setSize(x.size(), Zero);
         d.setSize(x.size(), pd.get<scalar>("d"));
         T.setSize(x.size(), pd.get<scalar>("T"));
-        id = identity(x.size());
+        local = true;       // (serial: every particle is local)
     }
 
-    if (Pstream::parRun() && !restart_.valid() && !(isFile(cloudDir/"positions")
+    if (Pstream::parRun() && !local && !restart_.valid() && !(isFile(cloudDir/"positions")
      || isFile(cloudDir/"coordinates")))
     {
         keepLocal(x, v, omega, d, T, id);
