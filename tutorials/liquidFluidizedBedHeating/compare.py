@@ -4,18 +4,22 @@ temperature curve within 1 % of serial"). Exit status 1 if a check fails.
 
     python3 compare.py <serialCase> <parallelCase>
 
-  curves      the outlet, the monitor plane y = 0.0315 m and the mean particle temperature,
-              as theta = (T - T_0)/(T_in - T_0) on the serial run's output times: RMS
-              difference below CURVE_TOL = 0.01 (the issue's 1 %), largest difference
-              printed. Not to round-off: the bed is chaotic (two serial runs with a DEM step
-              0.5 % apart part by 0.0023 in mean particle theta within 0.6 s,
-              tutorials/speedAccuracy), and the fluid's linear solvers stop at their
-              tolerance (1e-8 for p), which differs between 1 and 2 ranks. In the short
-              variant the outlet has not risen yet (the heat needs ~3 s to get there), so the
-              monitor plane and the particles carry the comparison.
+  curves      as theta = (T - T_0)/(T_in - T_0) on the serial run's output times, RMS
+              difference (largest printed):
+              - the outlet and the monitor plane y = 0.0315 m, near the distributor:
+                below CURVE_TOL = 0.01 (the issue's 1 %). In the short variant the outlet
+                has not risen yet (the heat needs ~3 s to get there); the monitor plane sees
+                inlet water once the bed has lifted off (measured 0.0007).
+              - the mean particle temperature: below TP_TOL = 0.03. The bed is chaotic: two
+                serial runs whose DEM steps differ by 0.5 % (tutorials/speedAccuracy,
+                flagship and flagship_N201, 12 Dec) differ by 0.0102 RMS (0.024 at most) over
+                the same 1.5 s, so 1 % is the noise itself; 3 x that noise floor. Measured
+                serial against 2 ranks: 0.0038 and 0.0164 (two builds).
               The plane y = 0.2015 m is printed, not asserted: the lifted bed's cold
               particles pass through it as clusters whose arrival is chaotic (serial and
-              2 ranks measured 0.094 apart in RMS, 0.29 at most, over 1.5 s).
+              2 ranks 0.094 and 0.153 apart in RMS).
+              Not to round-off: besides the chaos, the fluid's linear solvers stop at their
+              tolerance (1e-8 for p), which differs between 1 and 2 ranks.
   count       both runs end with the 2244 particles (exact).
 Each run's own checks (energy balance, bounds) are check.py's.
 """
@@ -26,6 +30,7 @@ import lfb
 
 T_IN, T_0 = 373.15, 298.15
 CURVE_TOL = 0.01
+TP_TOL = 0.03
 N_PARTICLES = 2244
 
 failed = []
@@ -52,7 +57,7 @@ def on_times(t, v, times):
     return out
 
 
-def compare(name, ts, vs, tp, vp, asserted=True):
+def compare(name, ts, vs, tp, vp, tol=CURVE_TOL):
     a = theta(vs)
     b = theta(on_times(tp, vp, ts))
     d = [abs(x - y) for x, y in zip(a, b)]
@@ -60,9 +65,8 @@ def compare(name, ts, vs, tp, vp, asserted=True):
     print('%s: %d samples to t = %.3g s, theta serial %.4f -> %.4f, parallel -> %.4f; '
           'difference RMS %.3g, largest %.3g' % (name, len(d), ts[-1], a[0], a[-1], b[-1],
                                                  rms, max(d)))
-    if asserted:
-        check(rms <= CURVE_TOL, '%s: RMS difference from serial <= %g of T_in - T_0'
-              % (name, CURVE_TOL))
+    if tol is not None:
+        check(rms <= tol, '%s: RMS difference from serial <= %g of T_in - T_0' % (name, tol))
 
 
 def main():
@@ -74,9 +78,9 @@ def main():
     for name in ('outletT', 'monitorLow', 'monitorHigh'):
         ts, vs = lfb.surface_average(serial, name)
         tp, vp = lfb.surface_average(parallel, name)
-        compare(name, ts, vs, tp, vp, asserted=name != 'monitorHigh')
+        compare(name, ts, vs, tp, vp, None if name == 'monitorHigh' else CURVE_TOL)
     bs, bp = lfb.read_bed(serial), lfb.read_bed(parallel)
-    compare('mean particle T', bs['time'], bs['Tp_mean'], bp['time'], bp['Tp_mean'])
+    compare('mean particle T', bs['time'], bs['Tp_mean'], bp['time'], bp['Tp_mean'], TP_TOL)
     print('compare.py: %s' % ('all checks passed' if not failed else
                               '%d FAILED: %s' % (len(failed), '; '.join(failed))))
     return 1 if failed else 0
