@@ -168,6 +168,8 @@ Foam::thermalDEMCloud::thermalDEMCloud
     // times cheaper than the default tet decomposition (every particle and divided point
     // is located every step)
     search_.reset(new meshSearch(mesh_, polyMesh::FACE_PLANES));
+    localBox_ = boundBox(mesh_.points(), false);
+    localBox_.inflate(1e-6);
 
     startTimeIndex_ = mesh_.time().startTimeIndex();
     readSettings();
@@ -563,7 +565,7 @@ void Foam::thermalDEMCloud::addParticles()
             {
                 point p;
                 is >> p;
-                if (search_->findCell(p, -1) >= 0) { kept.append(p); ids.append(i); }
+                if (treeFindCell(p) >= 0) { kept.append(p); ids.append(i); }
             }
             is.readEnd("positionsFile");
             x.transfer(kept);
@@ -661,7 +663,7 @@ Foam::vectorField Foam::thermalDEMCloud::fillRegion(const dictionary& fd, scalar
                     lo.y() + (hi.y() - lo.y())*b,
                     lo.z() + (hi.z() - lo.z())*c
                 );
-                inMesh[k] = search_->findCell(cand[k], -1) >= 0;
+                inMesh[k] = treeFindCell(cand[k]) >= 0;
             }
             Pstream::listCombineGather(inMesh, orEqOp<bool>());
             Pstream::listCombineScatter(inMesh);
@@ -688,7 +690,7 @@ Foam::vectorField Foam::thermalDEMCloud::fillRegion(const dictionary& fd, scalar
                 if (magSqr(placed[j] - p) < sqr(2*r)) { free = false; break; }
             }
         }
-        if (!free || !inside || (!par && search_->findCell(p, -1) < 0)) continue;
+        if (!free || !inside || (!par && treeFindCell(p) < 0)) continue;
         grid[k].push_back(placed.size());
         placed.append(p);
     }
@@ -720,7 +722,7 @@ void Foam::thermalDEMCloud::locate()
     {
         const point x = toVector(P.x[i]);
         label c = cell_[i] >= 0 ? search_->findCell(x, cell_[i]) : -1;
-        if (c < 0) c = search_->findCell(x, -1);       // lost the walk: tree search
+        if (c < 0) c = treeFindCell(x);       // lost the walk: tree search
         cell_[i] = c;
         if (c < 0)
         {
@@ -772,7 +774,7 @@ void Foam::thermalDEMCloud::voidFraction()
             if (seed >= 0) return seed;
         }
         const point x(q[0], q[1], q[2]);
-        const label c = seed >= 0 ? search_->findCell(x, seed) : search_->findCell(x, -1);
+        const label c = seed >= 0 ? search_->findCell(x, seed) : treeFindCell(x);
         if (seed < 0 && next > n) seed = c;
         return c;
     };

@@ -93,6 +93,15 @@ private:
 
     std::unique_ptr<thermalDEM::System> sys_;
     autoPtr<meshSearch> search_;
+    boundBox localBox_;             // this rank's mesh points, a little inflated
+
+    // The cell holding x by the tree search, or -1: only points inside localBox_ are searched
+    // (OpenFOAM's octree, asked about a point outside its box, tests every cell of the
+    // nearest leaf: most ghost points of a decomposed run are such points)
+    label treeFindCell(const point& x) const
+    {
+        return localBox_.contains(x) ? search_->findCell(x, -1) : -1;
+    }
 
     // Models, selected by name
     thermalDEM::exchange::DragLaw drag_ = nullptr;

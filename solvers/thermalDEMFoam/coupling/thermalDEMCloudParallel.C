@@ -151,7 +151,7 @@ void Foam::thermalDEMCloud::keepLocal
     label k = 0;
     forAll(x, i)
     {
-        if (search_->findCell(x[i], -1) < 0) continue;
+        if (treeFindCell(x[i]) < 0) continue;
         x[k] = x[i]; v[k] = v[i]; omega[k] = omega[i]; d[k] = d[i]; T[k] = T[i]; id[k] = id[i];
         ++k;
     }
@@ -504,7 +504,7 @@ void Foam::thermalDEMCloud::migrate()
     {
         const point x = toPoint(P.x[i]);
         label c = cell_[i] >= 0 ? search_->findCell(x, cell_[i]) : -1;
-        if (c < 0) c = search_->findCell(x, -1);
+        if (c < 0) c = treeFindCell(x);
         cell_[i] = c;
         if (c < 0) leaving.push_back(i);
         if (i < xExchanged_.size()) moved2 = max(moved2, thermalDEM::norm2(P.x[i] - xExchanged_[i]));
@@ -632,7 +632,7 @@ void Foam::thermalDEMCloud::migrate()
             {
                 FatalErrorInFunction << "corrupt migration record" << exit(FatalError);
             }
-            a.cell = search_->findCell(toPoint(r.init.x), -1);
+            a.cell = treeFindCell(toPoint(r.init.x));
             if (a.cell >= 0) arrivals.push_back(std::move(a));
         }
     }
