@@ -769,7 +769,7 @@ void Foam::thermalDEMCloud::printResources(Ostream& os) const
             if (key == "VmHWM:") { status >> peakMB; peakMB /= 1024; break; }
         }
     }
-    const label n = label(sys_->particles().nOwned);
+    const label n = active_ ? label(sys_->particles().nOwned) : 0;   // no cloud: no system
     if (!Pstream::parRun())
     {
         os  << "thermalDEM: peak memory " << peakMB << " MB, " << n << " particles" << nl << endl;
