@@ -73,11 +73,11 @@ def t50(c, level=0.5):
     return float(c[i - 1, 0] + (level - th[i - 1]) * (c[i, 0] - c[i - 1, 0]) / (th[i] - th[i - 1]))
 
 
-def pareto(points, ctol=1.15, etol=1.05):
+def pareto(points, ctol=1.05, etol=1.05):
     """Indices of the points (cost, err) no other point beats: at least as good in both (within
-    the factors ctol, etol) and better than that in one. CPU times within 15 % are not told
-    apart: on the shared machine runs doing the same work differed by that much (E1000x_none
-    61 s, E1000x_ZhouYuZulli 70 s: same mechanics, conduction negligible); errors within 5 %."""
+    the factors ctol, etol) and better than that in one. CPU times within 5 % are not told
+    apart: in the outlet sweep runs doing the same work (flagship, E2300x_none, E2300x_Morris:
+    same mechanics, conduction negligible) took 154-158 s; errors within 5 %."""
     idx = []
     for i, (c, e) in enumerate(points):
         if not any((c2 <= c * ctol and e2 <= e * etol) and (c2 * ctol < c or e2 * etol < e)
@@ -212,7 +212,7 @@ def main():
                       "RMS error of theta = (T - T0)/(Tin - T0) vs reference")
         ax.set_title(title)
         ax.grid(True, which="both", alpha=0.3)
-    axs[0].legend(fontsize=8, loc="best")
+    axs[0].legend(fontsize=8, loc="upper right")
     fig.suptitle("Speed-accuracy: shortened liquidFluidizedBedHeating (reference: E = %g Pa, "
                  "%s, deltaT %g s, N %d)" % (ref["E"], ref["corr"], ref["dt"], ref["N"]))
     failed = ["%s: %s" % (r["name"], r["note"]) for r in rows if r.get("ok") is False]
