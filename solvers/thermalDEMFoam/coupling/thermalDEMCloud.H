@@ -145,6 +145,7 @@ private:
         std::vector<std::size_t> ghost;         // their particle indices
     };
     std::vector<neighbourDomain> domains_;
+    List<boundBox> rankBoxes_;          // every rank's mesh bounding box (O(ranks) data)
     DynamicList<boundBox> patchBoxes_;  // this rank's processor patches
     scalar rMax_ = 0;                   // largest particle radius, all ranks [m]
     scalar reach_ = 0;                  // ranks within this of our box are neighbours [m]
@@ -159,6 +160,7 @@ private:
     std::vector<List<scalar>> refreshSend_, refreshRecv_;    // buffers of refreshGhosts()
 
     void setUpDomains();
+    void addNeighbours();
     void keepLocal(vectorField& x, vectorField& v, vectorField& omega, scalarField& d,
                    scalarField& T, labelList& id) const;
     void updateHalo(scalar dt);

@@ -117,22 +117,33 @@ void Foam::thermalDEMCloud::setUpDomains()
     for (std::size_t i = 0; i < P0.size(); ++i) r0 = max(r0, P0.radius[i]);
     rMax_ = returnReduce(r0, maxOp<scalar>());
     reach_ = max(20*rMax_, (revVoidFraction_ ? revRadius_ + rMax_ : 0) + 10*rMax_);
-    const boundBox mine = expanded(boxes[Pstream::myProcNo()], reach_);
+    rankBoxes_ = boxes;
     domains_.clear();
-    forAll(boxes, proci)
-    {
-        if (proci == Pstream::myProcNo() || !mine.overlaps(boxes[proci])) continue;
-        neighbourDomain d;
-        d.proc = proci;
-        d.box = boxes[proci];
-        domains_.push_back(std::move(d));
-    }
+    addNeighbours();
     const auto& P = sys_->particles();
     nGlobal_ = returnReduce(label(P.nOwned), sumOp<label>());
     Info<< "thermalDEM: " << nGlobal_ << " particles decomposed with the mesh over "
         << Pstream::nProcs() << " ranks" << nl;
     Pout<< "thermalDEM: " << label(P.nOwned) << " particles owned, "
         << label(domains_.size()) << " neighbour ranks" << endl;
+}
+
+
+void Foam::thermalDEMCloud::addNeighbours()
+{
+    // the ranks whose box comes within reach_ of ours and are not neighbours yet
+    const boundBox mine = expanded(rankBoxes_[Pstream::myProcNo()], reach_);
+    forAll(rankBoxes_, proci)
+    {
+        if (proci == Pstream::myProcNo() || !mine.overlaps(rankBoxes_[proci])) continue;
+        bool known = false;
+        for (const neighbourDomain& d : domains_) known = known || d.proc == proci;
+        if (known) continue;
+        neighbourDomain d;
+        d.proc = proci;
+        d.box = rankBoxes_[proci];
+        domains_.push_back(std::move(d));
+    }
 }
 
 
@@ -232,7 +243,11 @@ void Foam::thermalDEMCloud::updateHalo(scalar dt)
 {
     const auto& P = sys_->particles();
     scalar v2 = 0;
-    for (std::size_t i = 0; i < P.nOwned; ++i) v2 = max(v2, thermalDEM::norm2(P.v[i]));
+    std::size_t iFast = 0;
+    for (std::size_t i = 0; i < P.nOwned; ++i)
+    {
+        if (thermalDEM::norm2(P.v[i]) > v2) { v2 = thermalDEM::norm2(P.v[i]); iFast = i; }
+    }
     const scalar vMax = returnReduce(std::sqrt(v2), maxOp<scalar>());
     const scalar vImpact =
         sys_->stability().impactSpeed > 0
@@ -246,10 +261,21 @@ void Foam::thermalDEMCloud::updateHalo(scalar dt)
     halo_ = reach + 2*motion_;
     if (halo_ > reach_)
     {
-        FatalErrorInFunction
-            << "the ghost layer " << halo_ << " m (motion over a CFD step " << motion_
-            << " m) is wider than the neighbourhood of the ranks " << reach_ << " m:"
-            << " use a smaller deltaT" << exit(FatalError);
+        // A particle fast enough to cross the neighbourhood of the ranks in a CFD step:
+        // widen it (collective: vMax is reduced), so that every rank its ghosts may reach
+        // is a neighbour, and say so
+        WarningInFunction
+            << "particles up to " << vMax << " m/s at t = " << mesh_.time().timeName()
+            << ": the ghost layer " << halo_ << " m is wider than the neighbourhood of the"
+            << " ranks " << reach_ << " m, which is widened to " << 2*halo_ << " m (a smaller"
+            << " deltaT keeps the ghost layer thin)" << endl;
+        if (P.nOwned && std::sqrt(v2) == vMax)
+        {
+            Pout<< "thermalDEM: the fastest particle, " << vMax << " m/s: id " << P.gid[iFast]
+                << " at " << toPoint(P.x[iFast]) << endl;
+        }
+        reach_ = 2*halo_;
+        addNeighbours();
     }
 }
 
