@@ -5,9 +5,9 @@ Allrun on the full run). Exit status 1 if a check fails. Every bound and its rea
   particles   the count in the last lagrangian output equals the 2244 of the settled bed:
               the DEM neither creates nor removes particles, a particle leaving the mesh
               stops the solver, so any other count is a lost particle. Exact.
-  energy      bed.dat's relative residual of the heat balance (heat in through the inlet and
-              outlet = change of fluid + particle heat) stays below ENERGY_TOL at every
-              coupling step. The scheme conserves heat by construction: the particles gain
+  energy      bed.dat's residual of the heat balance (heat in through the inlet and outlet =
+              change of fluid + particle heat), over the largest heat that has come in so far,
+              stays below ENERGY_TOL at every coupling step. The scheme conserves heat by construction: the particles gain
               exactly what the fluid's implicit sink takes, and bed.dat's boundary fluxes use
               the same alphaPhi and T as the energy equation. What is left is round-off and
               the T solver's tolerance (1e-12): measured 1e-9 at the first step (small
@@ -105,20 +105,28 @@ def main():
     check(dz < 1e-6, 'particles stay on the mid-plane within 1e-6 m (held by the frontAndBack '
           'planes)')
 
-    rel = bed['relResidual']
+    # The residual against the largest heat that has come in so far: bed.dat's relResidual
+    # divides by the current E_in, which falls back towards 0 in the cooling period (the heat
+    # that came in goes out again: 0.68 J left of 17540 J at 30 s)
+    res, Ein = bed['residual'], bed['E_in']
+    scale, top = [], 0.0
+    for e, q in zip(Ein, bed['E_particles']):
+        top = max(top, abs(e), abs(q))
+        scale.append(top if top > 0 else 1.0)
+    rel = [r / sc for r, sc in zip(res, scale)]
     worst = max(abs(r) for r in rel)
-    print('energy: relResidual last %.3g, max |.| %.3g; E_particles %.4g J, E_in %.4g J'
-          % (rel[-1], worst, bed['E_particles'][-1], bed['E_in'][-1]))
+    print('energy: residual last %.3g J, largest |residual| / (largest heat in so far) %.3g; '
+          'E_particles %.4g J, E_in %.4g J (largest %.4g J)'
+          % (res[-1], worst, bed['E_particles'][-1], Ein[-1], scale[-1]))
     if any(d.startswith('processor') for d in os.listdir(case)):
-        res, Ein = bed['residual'], bed['E_in']
-        later = max(abs(r - res[0]) / abs(e) for r, e in zip(res[1:], Ein[1:]))
+        later = max(abs(r - res[0]) / sc for r, sc in zip(res[1:], scale[1:]))
         print('energy (decomposed): first step %.3g J (%.3g of its heat), later steps change '
               'it by at most %.3g of the heat in' % (res[0], rel[0], later))
         check(abs(rel[0]) < FIRST_TOL_PAR, 'energy: first step |relResidual| < %g (decomposed)'
               % FIRST_TOL_PAR)
         check(later < ENERGY_TOL, 'energy balance closes to %g at every later step' % ENERGY_TOL)
     else:
-        check(worst < ENERGY_TOL, 'energy balance |relResidual| < %g at every step'
+        check(worst < ENERGY_TOL, 'energy balance |residual| < %g of the heat in, every step'
               % ENERGY_TOL)
 
     def monitor(*names):
