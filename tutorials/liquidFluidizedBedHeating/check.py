@@ -29,10 +29,11 @@ Allrun on the full run). Exit status 1 if a check fails. Every bound and its rea
               only its rise and bounds are asserted.
   outlet T    bounded by the inlet and initial temperatures within BOUND_TOL (the scheme is
               bounded: limitedLinear, the exchange is exact), non-decreasing within
-              OUTLET_TOL = 2 K: the heat front reaches the outlet as plumes with pockets of
-              water that passed cooler particles (see the snapshot at 2 s), and the outlet
-              average dips by up to 1.07 K (1.4 % of the 75 K step) in the full run's first
-              5.2 s;
+              OUTLET_TOL = 15 K: the heat front reaches the outlet as plumes with pockets of
+              cooler water between them (see the snapshot at 2 s), so the outlet's area
+              average dips as they pass: by 0.1-0.2 of the 75 K step within 0.1-0.2 s in the
+              speed-accuracy chart's 5 s runs (tutorials/speedAccuracy), 9.3 K at 3.8-4.0 s
+              in the 30 s run of 12 Dec (the 3D-fluid case of the morning dipped 1.07 K);
               with 5 s or more of heating also risen by RISE_MIN (the water needs about
               0.75 m / 0.187 m/s = 4 s to cross the column, so a shorter run only sees the
               monitor plane rise).
@@ -55,7 +56,7 @@ T_IN, T_0 = 373.15, 298.15
 ENERGY_TOL = 1e-8
 FIRST_TOL_PAR = 1e-5    # first coupling step of a decomposed run, see above
 MONO_TOL = 0.5          # [K] near the distributor
-OUTLET_TOL = 2.0        # [K] at the outlet, see above
+OUTLET_TOL = 15.0       # [K] at the outlet, see above
 BOUND_TOL = 0.05        # [K]
 RISE_MIN = 0.5          # of T_IN - T_0
 
