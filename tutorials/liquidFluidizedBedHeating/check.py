@@ -40,8 +40,12 @@ Allrun on the full run). Exit status 1 if a check fails. Every bound and its rea
   mid-plane   every centre within 1e-6 m of z = d/2: the frontAndBack DEM planes, which every
               particle touches, hold them there (measured: exactly d/2); without them a
               layer squeezed in its plane buckles out of it and this check fails first.
-  particles T mean particle temperature non-decreasing (all water is at least as warm as
-              the bed while heating) to 1e-9 K, and every particle between 25 C and 100 C.
+  particles T mean particle temperature non-decreasing while heating within TP_DROP_TOL =
+              0.01 K, and every particle between 25 C and 100 C. Not exactly: once the
+              particles are within 0.5 K of the inlet the expanding bed meets pockets of water
+              cooler than itself (largest fall 0.0030 K, at ~5.7 s of the 30 s run of 12 Dec);
+              with 25 C water let in by backflow at the outlet (the earlier inletOutlet outlet
+              condition) it fell by 0.83 K, which this check caught.
 
     python3 check.py <case>
 """
@@ -59,6 +63,7 @@ MONO_TOL = 0.5          # [K] near the distributor
 OUTLET_TOL = 15.0       # [K] at the outlet, see above
 BOUND_TOL = 0.05        # [K]
 RISE_MIN = 0.5          # of T_IN - T_0
+TP_DROP_TOL = 0.01      # [K], see above
 
 failed = []
 
@@ -164,7 +169,8 @@ def main():
     print('particle T: mean %.3f -> %.3f K, min %.3f, max %.3f K at t = %g s'
           % (Tm[0], Tm[-1], bed['Tp_min'][heat[-1]], bed['Tp_max'][heat[-1]],
              bed['time'][heat[-1]]))
-    check(largest_drop(Tm) <= 1e-9, 'mean particle T non-decreasing while heating')
+    check(largest_drop(Tm) <= TP_DROP_TOL, 'mean particle T non-decreasing while heating within '
+          '%g K (largest fall %.3g K)' % (TP_DROP_TOL, largest_drop(Tm)))
     check(min(Tp) >= T_0 - 1e-9 and max(Tp) <= T_IN + 1e-9,
           'particle temperatures within [%.2f, %.2f] K' % (T_0, T_IN))
 
