@@ -9,7 +9,8 @@ using namespace thermalDEM::test;
 
 namespace {
 
-System scene()
+// glass with rolling friction, gravity, no particles and no walls yet
+System glassSystem()
 {
     MaterialTable mats;
     Material m = material("glass", 1e7, 0.3, 2500, 0.3, 0.5);
@@ -17,7 +18,19 @@ System scene()
     mats.add(m);
     DEMSettings s = quietSettings(2e-6);
     s.gravity = {0, 0, -9.81};
-    System sys(mats, s);
+    return System(mats, s);
+}
+
+void addFloor(System& sys)
+{
+    PlaneWall w;
+    w.name = "floor";
+    sys.addWall(w);
+}
+
+System scene()
+{
+    System sys = glassSystem();
     ParticleInit a, b, c;
     a.radius = b.radius = c.radius = 1e-3;
     // a pyramid: b sits in the groove between a and c, which rest on the floor; the three
@@ -31,9 +44,7 @@ System scene()
     sys.addParticle(a);
     sys.addParticle(b);
     sys.addParticle(c);
-    PlaneWall w;
-    w.name = "floor";
-    sys.addWall(w);
+    addFloor(sys);
     sys.initialise();
     return sys;
 }
@@ -114,13 +125,7 @@ TEST(Migration, restartFromSavedStateAndHistory)
 
     System fresh = [&]()
     {
-        MaterialTable mats;
-        Material m = material("glass", 1e7, 0.3, 2500, 0.3, 0.5);
-        m.muRoll = 0.05;
-        mats.add(m);
-        DEMSettings s = quietSettings(2e-6);
-        s.gravity = {0, 0, -9.81};
-        System sys(mats, s);
+        System sys = glassSystem();
         for (std::size_t i = 0; i < saved.nOwned; ++i)
         {
             ParticleInit p;
@@ -132,9 +137,7 @@ TEST(Migration, restartFromSavedStateAndHistory)
             p.T = saved.T[i];
             sys.addParticle(p);
         }
-        PlaneWall w;
-        w.name = "floor";
-        sys.addWall(w);
+        addFloor(sys);
         return sys;
     }();
     fresh.initialise();
