@@ -17,11 +17,11 @@ endfunction()
 set(cases ${CMAKE_CURRENT_SOURCE_DIR})
 set(work ${CMAKE_CURRENT_BINARY_DIR})
 thermalDEM_add_case_test(pimpleEquivalence.serial
-    COMMAND ${cases}/pimpleEquivalence.sh serial ${work}/pimpleEquivalence.serial)
+    COMMAND ${PROJECT_SOURCE_DIR}/tutorials/cavity/pimpleEquivalence serial ${work}/pimpleEquivalence.serial)
 thermalDEM_add_case_test(pimpleEquivalence.kEpsilon
-    COMMAND ${cases}/pimpleEquivalence.sh kEpsilon ${work}/pimpleEquivalence.kEpsilon)
+    COMMAND ${PROJECT_SOURCE_DIR}/tutorials/cavity/pimpleEquivalence kEpsilon ${work}/pimpleEquivalence.kEpsilon)
 thermalDEM_add_case_test(pimpleEquivalence.parallel PROCS 2
-    COMMAND ${cases}/pimpleEquivalence.sh parallel ${work}/pimpleEquivalence.parallel)
+    COMMAND ${PROJECT_SOURCE_DIR}/tutorials/cavity/pimpleEquivalence parallel ${work}/pimpleEquivalence.parallel)
 
 # runCase.sh copies tests/cases/<case>, meshes it, runs thermalDEMFoam and the case's check.py
 foreach(case settlingParticle ergunBed heatingBed fillAndSettle)

@@ -16,7 +16,7 @@ import os
 import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, '..', '..', 'tests', 'cases', 'python'))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts'))
 import foamio
 
 d, rho_p, rho_f, nu, g = 1.5e-3, 2700.0, 1000.0, 1e-6, 9.81

@@ -12,7 +12,7 @@ they must gain at least 1 % of the heat that entered.
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'python'))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..', 'tutorials', 'scripts'))
 import foamio
 
 bed = foamio.read_bed(sys.argv[1])

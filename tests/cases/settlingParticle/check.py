@@ -11,7 +11,7 @@ of the acceleration, not of the speed, once the fall is steady.
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'python'))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..', 'tutorials', 'scripts'))
 import foamio
 
 case = sys.argv[1]

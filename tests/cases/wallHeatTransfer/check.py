@@ -33,7 +33,7 @@ import os
 import re
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'python'))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..', 'tutorials', 'scripts'))
 import foamio  # noqa: E402
 
 # Geometry of system/blockMeshDict: one cell, L x Ly x Lz, walls at x = 0 and x = L
