@@ -60,6 +60,7 @@ uniformDimensionedVectorField g
 );
 
 thermalDEMCloud cloud(U, p, Tptr.get(), fluid, g);
+#include "stopRun.H"
 
 const volScalarField& alpha = cloud.alpha();
 surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));

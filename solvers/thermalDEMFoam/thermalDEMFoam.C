@@ -66,6 +66,7 @@ int main(int argc, char *argv[])
 
         // Particles -> cells: fluid fraction and exchange coefficients
         cloud.prepare(runTime.deltaTValue());
+        #include "stopRun.H"
         alphaf = fvc::interpolate(alpha);
         alphaPhi = alphaf*phi;
 
@@ -91,6 +92,7 @@ int main(int argc, char *argv[])
 
         // Cells -> particles: the DEM sub-steps
         cloud.evolve(runTime.deltaTValue());
+        #include "stopRun.H"
         bed.write(cloud, Tptr.get(), runTime.deltaTValue());
 
         cloud.clock().start(phaseClock::output);

@@ -1,0 +1,121 @@
+#include "cloudReport.H"
+
+#include <fstream>
+
+void Foam::cloudReport::addStep(const thermalDEM::System& sys, scalar dt)
+{
+    const auto& P = sys.particles();
+    const auto E = sys.energy();
+    double conv = 0;
+    for (std::size_t i = 0; i < P.nOwned; ++i) conv += std::abs(P.qExt[i]);
+    budgetConvection_ += conv*dt;
+    budgetWall_ += std::abs(E.wallHeat - wallHeatLast_);
+    budgetConduction_ = E.conducted;
+    wallHeatLast_ = E.wallHeat;
+}
+
+
+Foam::heatBudget Foam::cloudReport::budget(bool conductionOn) const
+{
+    heatBudget b;
+    b.convection = returnReduce(budgetConvection_, sumOp<scalar>());
+    b.conduction = returnReduce(budgetConduction_, sumOp<scalar>());
+    b.wallConduction = returnReduce(budgetWall_, sumOp<scalar>());
+    b.conductionOn = conductionOn;
+    return b;
+}
+
+
+Foam::bedStatistics Foam::cloudReport::statistics
+(
+    const thermalDEM::System& sys,
+    const particleCouplingValues& values
+) const
+{
+    bedStatistics s;
+    const auto& P = sys.particles();
+    const std::size_t n = P.nOwned;
+    s.Tmin = GREAT;
+    s.Tmax = -GREAT;
+    s.porosity = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        s.Tmean += P.T[i];
+        s.Tmin = min(s.Tmin, P.T[i]);
+        s.Tmax = max(s.Tmax, P.T[i]);
+        s.porosity += values.eps.size() == n ? values.eps[i] : 1;
+        s.h += values.h.size() == n ? values.h[i] : 0;
+        s.Re += values.Re.size() == n ? values.Re[i] : 0;
+        s.storedHeat += P.T[i]/P.invHeatCapacity[i];
+    }
+    s.wallHeat = sys.energy().wallHeat;
+    // sums over the ranks (each particle is owned by one)
+    const label nAll = returnReduce(label(n), sumOp<label>());
+    List<scalar> sums({s.Tmean, s.porosity, s.h, s.Re, s.storedHeat, s.wallHeat});
+    Pstream::listCombineGather(sums, plusEqOp<scalar>());
+    Pstream::listCombineScatter(sums);
+    s.Tmean = sums[0]; s.porosity = sums[1]; s.h = sums[2]; s.Re = sums[3];
+    s.storedHeat = sums[4]; s.wallHeat = sums[5];
+    reduce(s.Tmin, minOp<scalar>());
+    reduce(s.Tmax, maxOp<scalar>());
+    if (nAll == 0) return bedStatistics();
+    s.Tmean /= nAll;
+    s.porosity /= nAll;
+    s.h /= nAll;
+    s.Re /= nAll;
+    return s;
+}
+
+
+void Foam::cloudReport::warnRadiation
+(
+    const thermalDEM::System& sys,
+    const volScalarField* T,
+    const Time& time
+)
+{
+    if (radiationWarned_) return;
+    const auto& P = sys.particles();
+    scalar Tmax = T ? gMax(T->primitiveField()) : -GREAT;
+    for (std::size_t i = 0; i < P.nOwned; ++i) Tmax = max(Tmax, P.T[i]);
+    Tmax = returnReduce(Tmax, maxOp<scalar>());
+    if (Tmax > 673.15)
+    {
+        radiationWarned_ = true;
+        WarningInFunction
+            << "temperature " << Tmax << " K exceeds 673.15 K (400 C) at t = "
+            << time.timeName() << ": radiation, which thermalDEMFoam does not model,"
+            << " is no longer negligible (the seed neglects it below 400 C)" << endl;
+    }
+}
+
+
+void Foam::cloudReport::printResources(Ostream& os, label n, const phaseClock& clock)
+{
+    // peak resident memory of this process (VmHWM of /proc/self/status) [MB]
+    scalar peakMB = 0;
+    {
+        std::ifstream status("/proc/self/status");
+        std::string key;
+        while (status >> key)
+        {
+            if (key == "VmHWM:") { status >> peakMB; peakMB /= 1024; break; }
+        }
+    }
+    if (!Pstream::parRun())
+    {
+        os  << "thermalDEM: peak memory " << peakMB << " MB, " << n << " particles" << nl << endl;
+        return;
+    }
+    const scalar c = clock.communication(), t = clock.total();
+    const scalar share = t > 0 ? c/t : 0;
+    os  << "thermalDEM: communication (ghost exchange and refresh, migration, cell-map sums;"
+        << " waiting for the other ranks included): " << returnReduce(c, maxOp<scalar>())
+        << " s on the slowest rank, share of the phases' time "
+        << returnReduce(share, minOp<scalar>())*100 << " % to "
+        << returnReduce(share, maxOp<scalar>())*100 << " % over the ranks" << nl
+        << "thermalDEM: peak memory per rank " << returnReduce(peakMB, minOp<scalar>())
+        << " to " << returnReduce(peakMB, maxOp<scalar>()) << " MB, particles per rank "
+        << returnReduce(n, minOp<label>()) << " to " << returnReduce(n, maxOp<label>())
+        << nl << endl;
+}

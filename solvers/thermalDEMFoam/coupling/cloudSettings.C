@@ -1,0 +1,166 @@
+#include "cloudSettings.H"
+#include "vectorConversion.H"
+
+#include <sstream>
+
+namespace
+{
+
+using namespace Foam;
+
+// Reads optional keywords with their defaults, and keeps "key value" for the log, marking
+// the values the file did not give; the default of each keyword is written only here.
+class loggedReader
+{
+    const dictionary& dict_;
+    std::ostringstream log_;
+
+public:
+
+    explicit loggedReader(const dictionary& dict) : dict_(dict) {}
+
+    template<class T>
+    T get(const word& key, const T& deflt)
+    {
+        const bool given = dict_.found(key);
+        const T value = dict_.getOrDefault<T>(key, deflt);
+        add(key, value, given);
+        return value;
+    }
+
+    template<class T>
+    T get(const word& key)
+    {
+        const T value = dict_.get<T>(key);
+        add(key, value, true);
+        return value;
+    }
+
+    template<class T>
+    void add(const word& key, const T& value, bool given)
+    {
+        if (log_.tellp() > 0) log_ << ", ";
+        std::ostringstream v;
+        if constexpr (std::is_same_v<T, bool>) v << (value ? "yes" : "no");
+        else v << value;
+        log_ << key << ' ' << v.str() << (given ? "" : " (default)");
+    }
+
+    std::string str() const { return log_.str(); }
+};
+
+
+thermalDEM::MaterialTable readMaterials(const dictionary& d)
+{
+    // in the order written
+    thermalDEM::MaterialTable mats;
+    const dictionary& matDict = d.subDict("materials");
+    for (const entry& e : matDict)
+    {
+        if (!e.isDict()) continue;
+        loggedReader m(e.dict());
+        thermalDEM::Material mat;
+        mat.name = e.keyword();
+        mat.E = m.get<scalar>("E");
+        mat.Ereal = m.get<scalar>("Ereal", 0);
+        mat.nu = m.get<scalar>("nu");
+        mat.rho = m.get<scalar>("rho");
+        mat.e = m.get<scalar>("e");
+        mat.mu = m.get<scalar>("mu");
+        mat.muRoll = m.get<scalar>("muRoll", 0);
+        mat.lambda = m.get<scalar>("lambda");
+        mat.cp = m.get<scalar>("Cp");
+        mats.add(mat);
+        Info<< "thermalDEM: material " << e.keyword() << ": " << m.str().c_str() << nl;
+    }
+    if (mats.size() == 0)
+    {
+        FatalIOErrorInFunction(matDict)
+            << "no material defined in materials { <name> { E; nu; rho; e; mu; lambda; Cp; } }"
+            << nl << exit(FatalIOError);
+    }
+    return mats;
+}
+
+
+thermalDEM::DEMSettings readDEMSettings(const dictionary& d, scalar dt, const vector& g)
+{
+    loggedReader r(d);
+    thermalDEM::DEMSettings s;
+    s.dt = dt;
+    s.gravity = toVec3(g);
+    s.skin = r.get<scalar>("skin", 0);
+    s.rollingFriction = r.get<bool>("rollingFriction", false);
+    s.conduction = r.get<bool>("conduction", true);
+    s.conductionCorrection = r.get<word>("conductionCorrection", "none");
+    s.temperatureIntegrator = r.get<word>("temperatureIntegrator", "exponential");
+    s.frictionalHeating = r.get<bool>("frictionalHeating", false);
+    s.impactHeating = r.get<bool>("impactHeating", false);
+    s.maxImpactSpeed = r.get<scalar>("maxImpactSpeed", 0);
+    s.allowUnstableTimeStep = r.get<bool>("allowUnstableTimeStep", false);
+    Info<< "thermalDEM: DEM settings: " << r.str().c_str() << nl;
+    return s;
+}
+
+
+// The particles' own void fraction: a name, and the REV's radius
+const thermalDEM::Selector<bool>& particleVoidFractions()
+{
+    static const thermalDEM::Selector<bool> s("particleVoidFraction", {{"REV", true}, {"cell", false}});
+    return s;
+}
+
+} // namespace
+
+
+Foam::cloudSettings Foam::readCloudSettings(const dictionary& d, const vector& g)
+{
+    using namespace thermalDEM::exchange;
+    cloudSettings s;
+    loggedReader r(d);
+
+    s.cloudName = r.get<word>("cloudName", "thermalDEMCloud");
+    s.demDeltaT = d.get<scalar>("demDeltaT");
+    if (!(s.demDeltaT > 0))
+    {
+        FatalIOErrorInFunction(d)
+            << "demDeltaT " << s.demDeltaT << " is not valid; expected a time step > 0 [s]"
+            << nl << exit(FatalIOError);
+    }
+    r.add("demDeltaT", s.demDeltaT, true);
+    s.alphaMin = r.get<scalar>("alphaMin", 0.2);
+    // frozen: particles held where they are (a fixed porous bed); exchange still computed
+    {
+        const dictionary& pd = d.subDict("particles");
+        s.frozen = pd.getOrDefault<bool>("frozen", false);
+        r.add("particles.frozen", s.frozen, pd.found("frozen"));
+    }
+
+    s.exchange.drag = selectFrom(d, "dragModel", dragLaws());
+    const word dragName = d.get<word>("dragModel");
+    const dictionary& dragDict = d.optionalSubDict(dragName + "Coeffs");
+    s.exchange.dragCoeffs.chi = dragDict.getOrDefault<scalar>("chi", s.exchange.dragCoeffs.chi);
+    Info<< "thermalDEM: dragModel " << dragName << " (chi " << s.exchange.dragCoeffs.chi << ")"
+        << nl;
+
+    const word convection = defaultConvectionModel, cellMapping = "centre", ownVoidFraction = "cell";
+    s.exchange.nusselt = selectFrom(d, "convectionModel", convectionLaws(), convection);
+    s.mapping = selectFrom(d, "cellVoidFraction", cellMappings(), cellMapping);
+    s.particleVoidFraction.REV =
+        selectFrom(d, "particleVoidFraction", particleVoidFractions(), ownVoidFraction);
+    if (s.particleVoidFraction.REV)
+    {
+        s.particleVoidFraction.radius = d.subDict("REVCoeffs").get<scalar>("radius");
+        r.add("REVCoeffs.radius", s.particleVoidFraction.radius, true);
+    }
+    Info<< "thermalDEM: convectionModel " << d.getOrDefault<word>("convectionModel", convection)
+        << ", cellVoidFraction " << d.getOrDefault<word>("cellVoidFraction", cellMapping)
+        << ", particleVoidFraction "
+        << d.getOrDefault<word>("particleVoidFraction", ownVoidFraction)
+        << ", alphaMin " << s.alphaMin << nl;
+    Info<< "thermalDEM: coupling settings: " << r.str().c_str() << nl;
+
+    s.materials = readMaterials(d);
+    s.dem = readDEMSettings(d, s.demDeltaT, g);
+    return s;
+}

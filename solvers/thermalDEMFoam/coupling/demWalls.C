@@ -1,0 +1,204 @@
+#include "demWalls.H"
+#include "cloudSettings.H"
+#include "vectorConversion.H"
+
+#include "labelIOList.H"
+#include "wallPolyPatch.H"
+
+namespace
+{
+
+using namespace Foam;
+
+// Is the wall adiabatic (else at a fixed temperature)?
+const thermalDEM::Selector<bool>& wallThermalModels()
+{
+    static const thermalDEM::Selector<bool> s
+    (
+        "thermal", {{"adiabatic", true}, {"fixedTemperature", false}}
+    );
+    return s;
+}
+
+
+// The whole patch on every rank of a decomposed run (walls are surface data, not particle
+// data: a particle near a processor boundary may touch a face its neighbour holds), in the
+// undecomposed patch's face order when decomposePar's faceProcAddressing is there, else in
+// rank order. Nothing to gather on one rank.
+void gatherPatch(const fvMesh& mesh, const polyPatch& pp, pointField& pts, faceList& faces)
+{
+    if (!Pstream::parRun()) return;
+    labelList gFace(pp.size(), -1);
+    IOobject io
+    (
+        "faceProcAddressing", mesh.facesInstance(), polyMesh::meshSubDir, mesh,
+        IOobject::MUST_READ, IOobject::NO_WRITE, false
+    );
+    if (io.typeHeaderOk<labelIOList>(true))
+    {
+        const labelIOList addr(io);
+        forAll(gFace, i) gFace[i] = mag(addr[pp.start() + i]) - 1;
+    }
+    List<pointField> allPts(Pstream::nProcs());
+    List<faceList> allFaces(Pstream::nProcs());
+    List<labelList> allIds(Pstream::nProcs());
+    allPts[Pstream::myProcNo()] = pts;
+    allFaces[Pstream::myProcNo()] = faces;
+    allIds[Pstream::myProcNo()] = gFace;
+    Pstream::gatherList(allPts);
+    Pstream::scatterList(allPts);
+    Pstream::gatherList(allFaces);
+    Pstream::scatterList(allFaces);
+    Pstream::gatherList(allIds);
+    Pstream::scatterList(allIds);
+    DynamicList<point> p;
+    DynamicList<face> f;
+    DynamicList<label> ids;
+    bool canonical = true;
+    forAll(allPts, proci)
+    {
+        const label offset = p.size();
+        p.append(allPts[proci]);
+        forAll(allFaces[proci], k)
+        {
+            face fc = allFaces[proci][k];
+            for (label& v : fc) v += offset;
+            f.append(fc);
+            ids.append(allIds[proci][k]);
+            canonical = canonical && allIds[proci][k] >= 0;
+        }
+    }
+    if (canonical)
+    {
+        labelList order;
+        sortedOrder(ids, order);
+        faceList sorted(f.size());
+        forAll(order, k) sorted[k] = f[order[k]];
+        f = sorted;
+    }
+    pts.transfer(p);
+    faces.transfer(f);
+}
+
+
+// The patch's flat sides as DEM planes: faces grouped by plane (unit normal into the domain
+// and offset n.x, to 1e-9 of the patch's size); more than six planes is not a set of flat
+// sides. The particles must meet only the part of each plane the patch covers.
+void addPlanes
+(
+    const dictionary& wallsDict,
+    const word& name,
+    const pointField& pts,
+    const faceList& faces,
+    const thermalDEM::TriangleWall& w,
+    thermalDEM::System& sys
+)
+{
+    const scalar tol = 1e-9*max(mag(boundBox(pts).span()), SMALL);
+    struct plane { vector n; scalar offset; point x; };
+    std::vector<plane> planes;
+    for (const face& f : faces)
+    {
+        const vector n = -f.unitNormal(pts);        // boundary normals point outwards
+        const point x = f.centre(pts);
+        bool found = false;
+        for (const plane& q : planes)
+        {
+            if (mag(n - q.n) < 1e-9 && mag((n & x) - q.offset) < tol) { found = true; break; }
+        }
+        if (!found) planes.push_back({n, n & x, x});
+        if (planes.size() > 6)
+        {
+            FatalIOErrorInFunction(wallsDict)
+                << "patch " << name << " is not made of flat sides (more than 6 planes)"
+                << " but has plane yes" << nl << "    Remove plane yes to use its faces"
+                << nl << exit(FatalIOError);
+        }
+    }
+    for (std::size_t k = 0; k < planes.size(); ++k)
+    {
+        thermalDEM::PlaneWall pw;
+        pw.name = name + (planes.size() > 1 ? "_" + std::to_string(k) : "");
+        pw.point = toVec3(planes[k].x);
+        pw.normal = toVec3(planes[k].n);
+        pw.material = w.material;
+        pw.rigid = w.rigid;
+        pw.thermal = w.thermal;
+        sys.addWall(pw);
+    }
+    Info<< "thermalDEM: wall patch " << name << ": " << label(planes.size())
+        << " plane(s)" << nl;
+}
+
+
+// The entry of a patch in walls {}, or null when it is not a DEM wall
+const dictionary* wallEntry(const dictionary& wallsDict, const polyPatch& pp)
+{
+    // Wall patches are DEM walls, and must have an entry (regular expressions allowed).
+    // Other patches (an inlet that is also the distributor plate) are DEM walls only
+    // when named literally in walls {}.
+    if (!isA<wallPolyPatch>(pp)) return wallsDict.findDict(pp.name(), keyType::LITERAL);
+    const dictionary* wd = wallsDict.findDict(pp.name(), keyType::REGEX);
+    if (!wd)
+    {
+        FatalIOErrorInFunction(wallsDict)
+            << "wall patch " << pp.name() << " has no entry in walls {}" << nl
+            << "    Give it one: " << pp.name()
+            << " { material <name>; rigid yes; thermal adiabatic; }"
+            << " or thermal fixedTemperature; T <K>;" << nl
+            << "    (regular expressions allowed; entries: " << wallsDict.toc() << ")"
+            << nl << exit(FatalIOError);
+    }
+    return wd;
+}
+
+} // namespace
+
+
+void Foam::addDEMWalls(const fvMesh& mesh, const dictionary& dict, thermalDEM::System& sys)
+{
+    const dictionary& wallsDict = dict.subDict("walls");
+    const auto& mats = sys.materials();
+
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        const dictionary* wd = wallEntry(wallsDict, pp);
+        if (!wd) continue;
+
+        thermalDEM::TriangleWall w;
+        w.name = pp.name();
+        const word matName = wd->get<word>("material");
+        w.material = mats.index(matName);
+        if (w.material < 0)
+        {
+            FatalIOErrorInFunction(*wd)
+                << "unknown material " << matName << " for wall " << pp.name() << nl
+                << "    Valid materials are: " << dict.subDict("materials").sortedToc()
+                << nl << exit(FatalIOError);
+        }
+        w.rigid = wd->getOrDefault<bool>("rigid", true);
+        w.thermal.adiabatic = selectFrom(*wd, "thermal", wallThermalModels(), "adiabatic");
+        if (!w.thermal.adiabatic) w.thermal.T = wd->get<scalar>("T");
+
+        pointField pts(pp.localPoints());
+        faceList faces(pp.localFaces());
+        gatherPatch(mesh, pp, pts, faces);
+
+        if (wd->getOrDefault<bool>("plane", false))
+        {
+            addPlanes(wallsDict, pp.name(), pts, faces, w, sys);
+            continue;
+        }
+
+        // The patch's faces, fan-triangulated from their first point
+        for (const point& x : pts) w.vertices.push_back(toVec3(x));
+        for (const face& f : faces)
+        {
+            for (label k = 1; k + 1 < f.size(); ++k)
+            {
+                w.triangles.push_back({int(f[0]), int(f[k]), int(f[k + 1])});
+            }
+        }
+        sys.addWall(w);
+    }
+}
