@@ -50,7 +50,7 @@ if (Tptr.valid())
     fluid.kappa = laminarTransport.get<scalar>("kappa");
 }
 const dimensionedScalar rhoF("rho", dimDensity, fluid.rho);
-const scalar Prt = laminarTransport.getOrDefault<scalar>("Prt", 0.85);
+const scalar Prt = turbulentPrandtl(laminarTransport);
 
 Info<< "Reading g (optional, zero without constant/g)\n" << endl;
 uniformDimensionedVectorField g

@@ -24,6 +24,7 @@ Description
 
 #include "thermalDEMCloud.H"
 #include "bedReport.H"
+#include "turbulentPrandtl.H"
 
 int main(int argc, char *argv[])
 {

@@ -3,6 +3,7 @@
 #include "fvPatchFieldMapper.H"
 #include "volFields.H"
 #include "IOdictionary.H"
+#include "../../turbulentPrandtl.H"
 
 #include "common/error.hpp"
 #include "exchange/wallConvection.hpp"
@@ -295,7 +296,7 @@ void Foam::wallNusseltTemperatureFvPatchScalarField::updateCoeffs()
     const scalar rho = readProperty(tp, "rho", dimDensity);
     const scalar Cp = readProperty(tp, "Cp", dimSpecificHeatCapacity);
     const scalar kappa = readProperty(tp, "kappa", dimPower/dimLength/dimTemperature);
-    const scalar Prt = tp.getOrDefault<scalar>("Prt", 0.85);
+    const scalar Prt = turbulentPrandtl(tp);
     const scalar Pr = nu*rho*Cp/kappa;
 
     const scalar U = referenceVelocity();
