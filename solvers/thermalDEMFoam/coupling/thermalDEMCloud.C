@@ -5,7 +5,6 @@
 
 #include "wallFvPatch.H"
 
-#include "common/error.hpp"
 
 namespace
 {

@@ -30,13 +30,14 @@ Description
         exchange      heat rate q_i = G_i (T_f,i - T_i)   (what the fluid lost)
         DEM           N = deltaT/demDeltaT sub-steps; drag beta (U_f - v)
                       integrated exactly by the DEM; impulses J_i accumulated
+        deposit       Fd from the impulses
+        migrate       particles that left the rank's cells, then the ghosts
+                      (nothing on one rank)
 
-    Heat is exchanged exactly: G_i = m c (1 - exp(-hS dt/(m c)))/dt is the
-    exponential-integrator conductance over the CFD step, the fluid takes it
-    implicitly and the particle receives the same amount, so the sum of what
-    the particles gain equals what the fluid loses to round-off, at any dt.
-    Momentum: the particles' impulses of one step are deposited explicitly in
-    the next, and Kd (U^n - U) adds implicit stability (zero at steady state).
+    A phase that finds the run cannot go on requests a stop (runStop) and
+    returns; the solver writes the state and stops (stopRun.H).
+
+    The exchange laws and the exactness of the heat exchange: fluidParticleExchange.H.
 
     Without constant/thermalDEMProperties the cloud is inactive: alpha = 1 and
     every exchange field is zero, so the solver reduces to pimpleFoam.
