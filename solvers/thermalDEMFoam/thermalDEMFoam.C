@@ -24,6 +24,7 @@ Description
 
 #include "thermalDEMCloud.H"
 #include "bedReport.H"
+#include "turbulentPrandtl.H"
 
 int main(int argc, char *argv[])
 {
@@ -66,6 +67,7 @@ int main(int argc, char *argv[])
 
         // Particles -> cells: fluid fraction and exchange coefficients
         cloud.prepare(runTime.deltaTValue());
+        #include "stopRun.H"
         alphaf = fvc::interpolate(alpha);
         alphaPhi = alphaf*phi;
 
@@ -91,6 +93,7 @@ int main(int argc, char *argv[])
 
         // Cells -> particles: the DEM sub-steps
         cloud.evolve(runTime.deltaTValue());
+        #include "stopRun.H"
         bed.write(cloud, Tptr.get(), runTime.deltaTValue());
 
         cloud.clock().start(phaseClock::output);
