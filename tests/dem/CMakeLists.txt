@@ -1,4 +1,4 @@
-# DEM engine tests (issue: DEM engine)
+# DEM engine tests
 thermalDEM_add_test(test_dem_chungOoi test_chungOoi.cpp)
 thermalDEM_add_test(test_dem_laws test_laws.cpp)
 thermalDEM_add_test(test_dem_conservation test_conservation.cpp)
@@ -10,3 +10,4 @@ thermalDEM_add_test(test_dem_coupling test_coupling.cpp)
 thermalDEM_add_test(test_dem_walls test_walls.cpp)
 thermalDEM_add_test(test_dem_migration test_migration.cpp)
 thermalDEM_add_test(test_dem_rolling test_rolling.cpp)
+thermalDEM_add_test(test_dem_publishedLaws test_publishedLaws.cpp)

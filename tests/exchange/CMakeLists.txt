@@ -1,7 +1,8 @@
-# Exchange model tests (issue: Exchange models)
+# Exchange model tests
 thermalDEM_add_test(test_exchange_drag test_drag.cpp)
 thermalDEM_add_test(test_exchange_convection test_convection.cpp)
 thermalDEM_add_test(test_exchange_revVoidFraction test_revVoidFraction.cpp)
 thermalDEM_add_test(test_exchange_cellVoidFraction test_cellVoidFraction.cpp)
 thermalDEM_add_test(test_exchange_equilibrium test_equilibrium.cpp)
 thermalDEM_add_test(test_exchange_particleForces test_particleForces.cpp)
+thermalDEM_add_test(test_exchange_publishedCorrelations test_publishedCorrelations.cpp)

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 using namespace thermalDEM;
@@ -116,4 +117,53 @@ TEST(BedEquilibrium, printTable)
         EXPECT_GT(rz, 0.4);
         EXPECT_LT(rz, 1.0);
     }
+}
+
+// With Brown-Lawler drag the balance has a closed form: in a bed at rest the interstitial slip
+// is U/eps, so Re_p = eps d (U/eps) / nu = U d / nu does not depend on eps, and the seed's eq. 7
+// F = C_D/8 pi rho_f d^2 U^2 eps^(-chi) against eps^k (rho_p - rho_f) pi/6 d^3 g (k = 1 with
+// -V grad p, 0 with Archimedes) gives
+//     eps^(chi + k) = 3 C_D rho_f U^2 / (4 (rho_p - rho_f) d g)
+// C_D written out here from Brown & Lawler (2003), eq. 19. Tolerance 1e-9: the bisection
+// stops at 1e-12 in eps.
+TEST(BedEquilibrium, closedFormOfTheSeedsDrag)
+{
+    const double chi = 4.75;
+    for (double U : velocities)
+    {
+        const double Re = seed.rhoF * U * seed.d / seed.muF;
+        const double CD = 24.0 / Re * (1.0 + 0.150 * std::pow(Re, 0.681)) + 0.407 / (1.0 + 8710.0 / Re);
+        const double rhs = 3.0 * CD * seed.rhoF * U * U / (4.0 * (seed.rhoP - seed.rhoF) * seed.d * seed.g);
+        EXPECT_NEAR(equilibriumVoidFraction(&BrownLawler, DragCoeffs(), seed, U,
+                                            BedBuoyancy::PressureGradient),
+                    std::pow(rhs, 1.0 / (chi + 1.0)), 1e-9) << "U " << U;
+        EXPECT_NEAR(equilibriumVoidFraction(&BrownLawler, DragCoeffs(), seed, U,
+                                            BedBuoyancy::Archimedes),
+                    std::pow(rhs, 1.0 / chi), 1e-9) << "U " << U;
+    }
+}
+
+// Richardson & Zaki (1954) with their published exponent n(Re_t) is the empirical bed-expansion
+// law. The seed's drag lies above it by at most 0.092 in eps at these velocities (exchange/
+// README.md explains the gap by the slope of C_D), so every law with either buoyancy stays within
+// 0.1 of it; a void fraction off by a factor (or a sign in a law's exponent) leaves that band.
+TEST(BedEquilibrium, withinRichardsonZakiBand)
+{
+    const double Ut = terminalVelocity(&BrownLawler, DragCoeffs(), seed);
+    const double n = richardsonZakiExponent(seed.rhoF * Ut * seed.d / seed.muF);
+    for (double U : velocities)
+    {
+        const double rz = richardsonZakiVoidFraction(U, Ut, n);
+        for (DragLaw law : {&BrownLawler, &DiFelice, &WenYu})
+        {
+            for (BedBuoyancy b : {BedBuoyancy::PressureGradient, BedBuoyancy::Archimedes})
+            {
+                EXPECT_NEAR(equilibriumVoidFraction(law, DragCoeffs(), seed, U, b), rz, 0.1)
+                    << "U " << U;
+            }
+        }
+    }
+    // Richardson-Zaki itself, by hand: U = U_t eps^n with U_t 0.2272, n 2.484 at U = 0.12:
+    // eps = (0.12 / 0.2272)^(1/2.484) = 0.7734 (the docs' table: 0.7733 with n unrounded), half a unit in the 4th digit
+    EXPECT_NEAR(richardsonZakiVoidFraction(0.12, 0.2272, 2.484), 0.7734, 0.5e-4);
 }
