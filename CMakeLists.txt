@@ -1,7 +1,7 @@
 # thermalDEMFoam: the DEM library, its tests and benchmarks (CMake), and the OpenFOAM solver
 # (built from its Make/files and Make/options, see cmake/foamApplication.cmake).
 cmake_minimum_required(VERSION 3.18)
-project(thermalDEMFoam LANGUAGES CXX)
+project(thermalDEMFoam VERSION 0.1 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -19,8 +19,6 @@ if(THERMALDEM_NATIVE)
 endif()
 option(THERMALDEM_SOLVER "Build the OpenFOAM solver (needs FOAM_SRC)" ON)
 
-find_package(Eigen3 3.3 NO_MODULE)
-
 add_subdirectory(libthermalDEM)
 
 enable_testing()
@@ -32,3 +30,4 @@ if(THERMALDEM_SOLVER)
     include(cmake/foamApplication.cmake)
     add_subdirectory(solvers)
 endif()
+include(cmake/thermalDEMInstall.cmake)

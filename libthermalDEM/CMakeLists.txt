@@ -5,8 +5,6 @@ include(dem/sources.cmake)
 include(exchange/sources.cmake)
 
 add_library(thermalDEM STATIC ${THERMALDEM_SOURCES})
-target_include_directories(thermalDEM PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Build tree only: the install tree's include folders are set by cmake/thermalDEMInstall.cmake.
+target_include_directories(thermalDEM PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_compile_options(thermalDEM PRIVATE -Wall -Wextra ${THERMALDEM_ARCH_FLAGS})
-if(TARGET Eigen3::Eigen)
-    target_link_libraries(thermalDEM PUBLIC Eigen3::Eigen)
-endif()

@@ -1,6 +1,7 @@
 // The stability map's experiments: each runs one small scene with libthermalDEM's public API
 // at a given step and says whether the method failed there, and by how much it erred.
-// Shared by the GoogleTest (tests/stability) and the map program (tutorials/stabilityMap).
+// Owned by the map program (tutorials/stabilityMap); the GoogleTest (tests/stability) includes
+// it from here.
 //
 //   contact      binary (or particle-wall) elastic impact, e = 1, mu = 0, no gravity; DEM step
 //                against the advisor's dtMechanical = min(0.3 t_Rayleigh, t_c/20)

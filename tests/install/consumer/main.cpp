@@ -1,0 +1,15 @@
+// Uses the installed headers in both include forms and calls one law and one selector.
+#include "thermalDEM/dem/hertz.hpp"
+#include "exchange/drag.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+int main()
+{
+    // Hertz: F = 4/3 E* sqrt(R*) delta^1.5 = 4/3 at E* = R* = delta = 1
+    const double F = thermalDEM::hertzForce(1.0, 1.0, 1.0);
+    const auto law = thermalDEM::exchange::selectDrag("BrownLawler");
+    std::printf("hertzForce %.15g, BrownLawler selected: %s\n", F, law ? "yes" : "no");
+    return std::fabs(F - 4.0 / 3.0) < 1e-15 && law ? 0 : 1;
+}
