@@ -60,7 +60,7 @@ struct ContactCase
     bool wall = false;          // particle on a plane instead of two particles
     double E = 1e7, nu = 0.3, rho = 2500, R = 1e-3;
     double speed = 1.0;         // relative approach speed [m/s]
-    // classification: |KE after / KE before - 1| above this is a failure (issue 3's 1e-3)
+    // classification: |KE after / KE before - 1| above this is a failure (1e-3, as for the realised restitution)
     double energyTolerance = 1e-3;
 };
 
