@@ -41,7 +41,7 @@ endforeach()
 
 # restart (startFrom latestTime) equals the uninterrupted run bit for bit
 thermalDEM_add_case_test(restart COMMAND ${cases}/restart.sh ${work}/restart)
-# ... and decomposed on 2 ranks, restarted from the processor directories (issue 7)
+# ... and decomposed on 2 ranks, restarted from the processor directories
 thermalDEM_add_case_test(restart.parallel PROCS 2
     COMMAND ${cases}/restart.sh ${work}/restart.parallel parallel)
 
@@ -51,7 +51,7 @@ foreach(tutorial singleParticleHeating packedBedSchumann contactConduction)
         COMMAND ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}/Allrun ${work}/tutorial.${tutorial})
 endforeach()
 
-# particles decomposed with the mesh (issue 7): serial == 2 ranks (x) == 4 ranks (2 x 2,
+# particles decomposed with the mesh: serial == 2 ranks (x) == 4 ranks (2 x 2,
 # oversubscribed) on a DEM-dominated bed after 1000 DEM steps; heatingBed 1 vs 2 ranks
 thermalDEM_add_case_test(parallelBed.dem2 PROCS 2
     COMMAND ${cases}/parallelBed.sh dem 2 ${work}/parallelBed.dem2)
@@ -65,7 +65,7 @@ thermalDEM_add_case_test(parallelBed.fill PROCS 2
 # the flagship's short variant (1.5 s of heating, in the tutorial's own run.short folder)
 thermalDEM_add_case_test(tutorial.liquidFluidizedBedHeating.short
     COMMAND ${PROJECT_SOURCE_DIR}/tutorials/liquidFluidizedBedHeating/Allrun.short)
-# ... and on 2 ranks against it (issue 7): check.py on the decomposed run, compare.py's curves
+# ... and on 2 ranks against it: check.py on the decomposed run, compare.py's curves
 thermalDEM_add_case_test(tutorial.liquidFluidizedBedHeating.parallel PROCS 2
     COMMAND ${PROJECT_SOURCE_DIR}/tutorials/liquidFluidizedBedHeating/Allrun.parallel)
 set_tests_properties(tutorial.liquidFluidizedBedHeating.short PROPERTIES FIXTURES_SETUP lfbShort)
