@@ -3,9 +3,11 @@
 // contact radius; Mindlin's (1949) tangential-to-normal stiffness ratio; the linear-oscillator
 // restitution that Tsuji's damping ratio is defined by, and a Hertz impact integrated with the
 // library's own force, stiffness and damping; Batchelor & O'Brien's (1977) conductance and the
-// scaling laws behind the softened-modulus corrections. Sources: docs/references.md.
+// scaling laws behind the softened-modulus corrections; the Rayleigh wave speed behind the
+// Rayleigh time step. Sources: docs/references.md.
 #include "dem/conduction.hpp"
 #include "dem/hertz.hpp"
+#include "dem/stability.hpp"
 
 #include <gtest/gtest.h>
 
@@ -197,4 +199,32 @@ TEST(PublishedConduction, correctionsRestoreTheRealImpact)
                     / (aReal * tReal),
                 1.0, 1e-12);
     EXPECT_EQ(conductanceCorrection(ConductionCorrection::none, ESim, EReal), 1.0);
+}
+
+// Rayleigh (1885): the surface wave speed is xi v_s, xi the root in (0, 1) of
+// (2 - xi^2)^4 = 16 (1 - xi^2)(1 - xi^2 (1 - 2 nu)/(2 (1 - nu))); the time for it to cross a
+// sphere's radius R half way round is t_R = pi R sqrt(rho/G) / xi. Li, Xu & Thornton's (2005)
+// linear fit 0.1631 nu + 0.8766 of xi is within 0.23 % of the root for 0.1 <= nu <= 0.45
+// (computed here by bisection); tolerance 0.3 %.
+TEST(PublishedStability, rayleighTimeStepAgainstTheRayleighWaveRoot)
+{
+    for (double nu : {0.1, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45})
+    {
+        const double k2 = (1.0 - 2.0 * nu) / (2.0 * (1.0 - nu));  // (v_s / v_p)^2
+        auto f = [&](double x)
+        {
+            const double a = 2.0 - x * x;
+            return a * a * a * a - 16.0 * (1.0 - x * x) * (1.0 - x * x * k2);
+        };
+        double lo = 0.5, hi = 0.99;  // f changes sign once here for these nu
+        for (int i = 0; i < 100; ++i)
+        {
+            const double mid = 0.5 * (lo + hi);
+            (f(lo) * f(mid) <= 0.0 ? hi : lo) = mid;
+        }
+        const double xi = 0.5 * (lo + hi);
+        const double R = 0.75e-3, rho = 2700.0, E = 69e9, G = E / (2.0 * (1.0 + nu));
+        const double exact = pi * R * std::sqrt(rho / G) / xi;
+        EXPECT_NEAR(rayleighTimeStep(R, rho, E, nu) / exact, 1.0, 3e-3) << "nu " << nu;
+    }
 }

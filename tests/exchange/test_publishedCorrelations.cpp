@@ -165,3 +165,37 @@ TEST(PublishedWallNusselt, seedAndAlternativeExponent)
     const double D = 0.051, U = 200.0 * muF / (rhoF * D);
     EXPECT_NEAR(wallHeatTransferCoefficient(rhoF, U, D, muF, 0.6, 7.0) / (49.153 * 0.6 / D), 1.0, 1e-4);
 }
+
+// Each law's beta is F/(u_f - u_p) of Di Felice's form built from its published single-sphere
+// C_D: BrownLawler from brownLawlerCD, DiFelice from Dallavalle's C_D and chi(Re), WenYu from
+// Schiller-Naumann's (Newton's 0.44 above Re = 1000). The kernels evaluate C_D Re without the
+// 0/0 at zero slip, so this guards those second forms. Rounding only: 1e-12.
+TEST(PublishedDrag, betaIsDiFelicesFormOfEachPublishedCD)
+{
+    for (double Re : {0.5, 20.0, 150.0, 999.0, 5000.0})
+    {
+        for (double eps : {0.6, 1.0})
+        {
+            const DragInput in{d, eps, slipFor(Re, eps), rhoF, nuF};
+            auto form = [&](double CD, double chi)
+            { return pi / 8.0 * rhoF * d * d * std::pow(eps, 2.0 - chi) * CD * in.slip; };
+            const double bl = form(brownLawlerCD(Re), 4.75);
+            const double df = form(dallavalleCD(Re), diFeliceChi(Re));
+            const double wy = form(schillerNaumannCD(Re), 3.65);
+            EXPECT_NEAR(BrownLawler(in) / bl, 1.0, 1e-12) << "Re " << Re;
+            EXPECT_NEAR(DiFelice(in) / df, 1.0, 1e-12) << "Re " << Re;
+            EXPECT_NEAR(WenYu(in) / wy, 1.0, 1e-12) << "Re " << Re;
+        }
+    }
+}
+
+// Dallavalle's C_D = (0.63 + 4.8/sqrt(Re))^2: creeping limit C_D Re -> 4.8^2 = 23.04, Newton
+// plateau 0.63^2 = 0.3969 (as Di Felice 1994 quotes it). Schiller & Naumann (1933): C_D Re =
+// 24 (1 + 0.15 Re^0.687); at Re = 100 by hand 100^0.687 = 23.659, C_D = 0.24 * 4.5489 = 1.0917
+// (tolerance 1e-4 for the rounding).
+TEST(PublishedDrag, dallavalleAndSchillerNaumannByHand)
+{
+    EXPECT_NEAR(dallavalleCD(1e-10) * 1e-10, 23.04, 1e-3);
+    EXPECT_NEAR(dallavalleCD(1e12), 0.3969, 1e-4);
+    EXPECT_NEAR(schillerNaumannCD(100.0) / 1.0917, 1.0, 1e-4);
+}
