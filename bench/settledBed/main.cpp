@@ -1,4 +1,4 @@
-// settledBed benchmark: the scene of bench/settledBed/data (a copy of shared/bench/settledBed),
+// settledBed benchmark: the scene of bench/settledBed/data (the project's DEM throughput scene),
 // run with libthermalDEM on one core, then (if `liggghts` is on PATH) with LIGGGHTS on the same
 // number of steps. Only the steps are timed, for both codes (LIGGGHTS: its "Loop time" line).
 //
@@ -201,7 +201,7 @@ int main(int argc, char** argv)
     std::vector<Sphere> s = load(o.data + "/particles.txt");
     const double Lx = resize(s, o.particles, 0.03);
 
-    // Scene: shared/bench/settledBed/README.md
+    // Scene: bench/settledBed/data (in.liggghts describes it for LIGGGHTS)
     Material m;
     m.name = "bed";
     m.E = 6.9e7;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Particles decomposed with the mesh (issue 7): a decomposed run must give the serial run's
+# Particles decomposed with the mesh: a decomposed run must give the serial run's
 # particles.
 #   parallelBed.sh dem <nRanks> <workdir>   DEM-dominated bed (tests/cases/parallelBed: 294
 #       spheres settling in still air on a 350 K plate, contact conduction), settled 0.05 s in

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""A decomposed run of this tutorial against the serial run of the same span (issue 7: "outlet
-temperature curve within 1 % of serial"). Exit status 1 if a check fails.
+"""A decomposed run of this tutorial against the serial run of the same span: the outlet
+temperature curve within 1 % of the serial one. Exit status 1 if a check fails.
 
     python3 compare.py <serialCase> <parallelCase>
 

@@ -4,7 +4,7 @@
 Set-up: simple-cubic lattice of d = 1.5 mm spheres (fluid fraction 1 - pi/6 = 0.4764 in every
 bed cell), water, superficial velocity U = 5 mm/s upward, Gidaspow's drag (Ergun below
 eps = 0.8). The measured gradient is between the centres of bed cells 2 and 4 (z = 9 and 21 mm),
-away from the bed's ends. Tolerance 5 % (issue 5). Steady plug flow: the solver's one-step lag
+away from the bed's ends. Tolerance 5 %. Steady plug flow: the solver's one-step lag
 of the explicit drag vanishes at steady state, so agreement should be far better; a failure
 means the momentum coupling (drag deposit, eps grad p) is wrong.
 """

@@ -5,8 +5,8 @@ equals what the fluid and the particles store, row by row of bed.dat.
 Hot water (80 C) flows at 1 cm/s through 294 aluminium spheres at 25 C that settle into
 contact meanwhile. The discrete balance is exact (the particles receive the heat the fluid's
 implicit sink took, the fluid's boundary fluxes are those of its own equation), so what is
-left is round-off and the linear solvers' tolerance (1e-12): the bound is 1e-6 relative
-(issue 5). That the particles really heated is checked too (a balance of nothing would pass):
+left is round-off and the linear solvers' tolerance (1e-12): the bound is 1e-6 relative.
+That the particles really heated is checked too (a balance of nothing would pass):
 they must gain at least 1 % of the heat that entered.
 """
 import os

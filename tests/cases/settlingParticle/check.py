@@ -4,7 +4,7 @@
 Expected 0.2272 m/s: Brown-Lawler drag with buoyancy (reference data, section 3). The
 particle's velocity is measured from its positions between two write times after it has
 reached steady fall (relaxation time m/beta about 0.04 s; we start at 0.3 s, 8 of them).
-Tolerance 1 % (issue 5): the cell's fluid fraction 0.9996 changes the drag by eps^(2-4.75),
+Tolerance 1 %: the cell's fluid fraction 0.9996 changes the drag by eps^(2-4.75),
 0.1 %, and the coupling's one-step lag of the drag is of order deltaT/(m/beta) = 1 %
 of the acceleration, not of the speed, once the fall is steady.
 """

@@ -75,7 +75,7 @@ Usage
     \endverbatim
 
     b is required on purpose: the seed prints 0.53, a transcription of the same paper gives
-    0.42 (issues 4 and 5), and which one a case uses must be visible in its dictionary.
+    0.42, and which one a case uses must be visible in its dictionary.
     Defaults that are used are logged once, at construction.
 
 SourceFiles
