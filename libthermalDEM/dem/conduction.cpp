@@ -19,11 +19,6 @@ double harmonicConductivity(double li, double lj)
     return li + lj > 0 ? 2 * li * lj / (li + lj) : 0;
 }
 
-double contactConductance(double lambdaH, double a)
-{
-    return 2 * lambdaH * a;
-}
-
 double conductanceCorrection(ConductionCorrection c, double EstarSim, double EstarReal)
 {
     switch (c)

@@ -30,8 +30,11 @@ const Selector<ConductionCorrection>& conductionCorrections();
 // Harmonic mean conductivity [W/(m K)].
 double harmonicConductivity(double li, double lj);
 
-// H = 2 lambda_h a [W/K].
-double contactConductance(double lambdaH, double a);
+// H = 2 lambda_h a [W/K]; with a correction, pass lambda_h times conductanceCorrection().
+inline double contactConductance(double lambdaH, double a)
+{
+    return 2 * lambdaH * a;
+}
 
 // Factor multiplying H for the selected correction, given E*_sim and E*_real [Pa].
 double conductanceCorrection(ConductionCorrection c, double EstarSim, double EstarReal);

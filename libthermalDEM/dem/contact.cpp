@@ -7,7 +7,7 @@ KernelCoefficients KernelCoefficients::from(const PairCoefficients& p)
     KernelCoefficients k;
     k.Estar = p.Estar;
     k.Gstar = p.Gstar;
-    k.damp = 2 * std::sqrt(5.0 / 6.0) * p.dampRatio;
+    k.dampRatio = p.dampRatio;
     k.tanRatio = std::sqrt(4 * p.Gstar / p.Estar);     // sqrt(S_t/S_n) = sqrt(8 G*/(2 E*))
     k.mu = p.mu;
     k.muRoll = p.muRoll;
@@ -19,8 +19,8 @@ double contactElasticEnergy(const KernelCoefficients& c, double Rstar, double de
                             const Vec3& shear)
 {
     if (delta <= 0) return 0;
-    const double a = std::sqrt(Rstar * delta);
-    return 8.0 / 15.0 * c.Estar * a * delta * delta + 0.5 * 8 * c.Gstar * a * norm2(shear);
+    return hertzElasticEnergy(c.Estar, Rstar, delta)
+         + 0.5 * mindlinStiffness(c.Gstar, Rstar, delta) * norm2(shear);
 }
 
 } // namespace thermalDEM

@@ -14,6 +14,7 @@
 // Units SI. n points from the partner to particle i; forces/torques returned act on i.
 #pragma once
 
+#include "dem/hertz.hpp"
 #include "dem/material.hpp"
 #include "dem/neighbour.hpp"
 #include "dem/vec3.hpp"
@@ -45,18 +46,20 @@ struct ContactResult
 
 struct KernelOptions
 {
-    double dt = 0;          // history increment step (0: do not advance the history)
+    double dt = 0;          // history increment step [s]
+    bool advance = true;    // false: evaluate the forces only, leave the history as it is
     bool rolling = false;
     // Exact tangential budget: count the change of the spring energy 1/2 S_t |xi|^2 (S_t varies
     // with the overlap, so the spring is not conservative) in the dissipated power. For heating.
     bool budget = false;
 };
 
-// Combined damping factor 2 sqrt(5/6) |beta| and tangential/normal stiffness ratio sqrt(S_t/S_n),
-// precomputed per pair.
+// Coefficients of one pair: moduli, the calibrated damping ratio |beta| and the
+// tangential/normal stiffness ratio sqrt(S_t/S_n) = sqrt(4 G*/E*) (a constant of the pair), so
+// that gamma_t = dampingCoefficient(|beta|, S_t, m*) = gamma_n sqrt(S_t/S_n).
 struct KernelCoefficients
 {
-    double Estar, Gstar, damp, tanRatio, mu, muRoll, rollDamping;
+    double Estar, Gstar, dampRatio, tanRatio, mu, muRoll, rollDamping;
     static KernelCoefficients from(const PairCoefficients& c);
 };
 
@@ -71,11 +74,11 @@ hertzMindlinT(const ContactGeometry& g, const KernelCoefficients& c, Vec3& shear
 {
     ContactResult r;
     const Vec3& n = g.n;
-    const double a = std::sqrt(g.Rstar * g.delta);
-    const double Sn = 2 * c.Estar * a;
+    const double a = contactRadius(g.Rstar, g.delta);
+    const double Sn = hertzStiffness(c.Estar, g.Rstar, g.delta);
     const double vn = dot(g.vc, n);
-    const double gn = c.damp * std::sqrt(Sn * g.mstar);
-    const double fel = (2.0 / 3.0) * Sn * g.delta;          // 4/3 E* sqrt(R*) delta^1.5
+    const double gn = dampingCoefficient(c.dampRatio, Sn, g.mstar);
+    const double fel = hertzForce(c.Estar, g.Rstar, g.delta);
     double fn = fel - gn * vn;
     double dampPower = gn * vn * vn;
     if (fn < 0)
@@ -95,15 +98,15 @@ hertzMindlinT(const ContactGeometry& g, const KernelCoefficients& c, Vec3& shear
         const double p2 = norm2(xi);
         if (p2 > 0) xi *= std::sqrt(xi2 / p2);
     }
-    const double St = 8 * c.Gstar * a;
+    const double St = mindlinStiffness(c.Gstar, g.Rstar, g.delta);
     double springOld = 0;
     if (Budget && Advance)
     {
         const double dOld = g.delta + vn * dt;       // overlap a step ago (delta' = -vn)
-        springOld = dOld > 0 ? 4 * c.Gstar * std::sqrt(g.Rstar * dOld) * norm2(xi) : 0;
+        springOld = dOld > 0 ? 0.5 * mindlinStiffness(c.Gstar, g.Rstar, dOld) * norm2(xi) : 0;
     }
     xi += dt * vt;
-    const double gt = gn * c.tanRatio;
+    const double gt = gn * c.tanRatio;     // dampingCoefficient(|beta|, S_t, m*)
     Vec3 ft = -St * xi - gt * vt;
     const double ft2 = norm2(ft), fmax = c.mu * fn;
     double slipPower = 0;
@@ -162,7 +165,7 @@ hertzMindlinT(const ContactGeometry& g, const KernelCoefficients& c, Vec3& shear
 inline ContactResult hertzMindlin(const ContactGeometry& g, const KernelCoefficients& c,
                                   Vec3& shear, Vec3& roll, double& vn0, const KernelOptions& o)
 {
-    const bool adv = o.dt > 0;
+    const bool adv = o.advance;
     if (o.rolling)
     {
         if (o.budget) return adv ? hertzMindlinT<true, true, true>(g, c, shear, roll, vn0, o.dt)

@@ -9,10 +9,6 @@
 
 namespace thermalDEM {
 
-namespace {
-const double pi = 3.14159265358979323846;
-}
-
 double effectiveModulus(double Ei, double nui, double Ej, double nuj)
 {
     double s = (1 - nui * nui) / Ei;
@@ -35,37 +31,6 @@ double effectiveRadius(double Ri, double Rj)
 double effectiveMass(double mi, double mj)
 {
     return mj > 0 ? mi * mj / (mi + mj) : mi;
-}
-
-double hertzForce(double Estar, double Rstar, double delta)
-{
-    return 4.0 / 3.0 * Estar * std::sqrt(Rstar) * delta * std::sqrt(delta);
-}
-
-double hertzStiffness(double Estar, double Rstar, double delta)
-{
-    return 2 * Estar * std::sqrt(Rstar * delta);
-}
-
-double mindlinStiffness(double Gstar, double Rstar, double delta)
-{
-    return 8 * Gstar * std::sqrt(Rstar * delta);
-}
-
-double contactRadius(double Rstar, double delta)
-{
-    return std::sqrt(Rstar * delta);
-}
-
-double tsujiBeta(double e)
-{
-    const double l = std::log(e);
-    return l / std::sqrt(l * l + pi * pi);
-}
-
-double dampingCoefficient(double absBeta, double S, double mstar)
-{
-    return 2 * std::sqrt(5.0 / 6.0) * absBeta * std::sqrt(S * mstar);
 }
 
 double hertzMaxOverlap(double mstar, double Estar, double Rstar, double v)

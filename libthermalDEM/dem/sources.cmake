@@ -1,13 +1,21 @@
 list(APPEND THERMALDEM_SOURCES
     dem/conduction.cpp
     dem/contact.cpp
+    dem/contactHistory.cpp
+    dem/energyLedger.cpp
     dem/hertz.cpp
+    dem/inputValidation.cpp
+    dem/integrator.cpp
     dem/material.cpp
     dem/neighbour.cpp
+    dem/pairContacts.cpp
+    dem/pairTable.cpp
+    dem/particleTransfer.cpp
     dem/particles.cpp
+    dem/releaseCheck.cpp
     dem/stability.cpp
     dem/system.cpp
-    dem/history.cpp
+    dem/wallContacts.cpp
     dem/walls.cpp
 )
 # The contact loops call sqrt on values that are never negative; without errno handling the
@@ -21,5 +29,6 @@ check_cxx_compiler_flag(-mprefer-vector-width=256 THERMALDEM_HAS_PREFER_VECTOR_W
 if(THERMALDEM_HAS_PREFER_VECTOR_WIDTH)
     list(APPEND THERMALDEM_DEM_FAST_OPTIONS -mprefer-vector-width=256)
 endif()
-set_source_files_properties(dem/system.cpp dem/neighbour.cpp PROPERTIES
+set_source_files_properties(dem/pairContacts.cpp dem/wallContacts.cpp dem/integrator.cpp
+    dem/system.cpp dem/neighbour.cpp PROPERTIES
     COMPILE_OPTIONS "${THERMALDEM_DEM_FAST_OPTIONS}")

@@ -12,7 +12,15 @@
 // throws InputError naming the limit, its value and the remedies, unless the caller opted out.
 #pragma once
 
+#include "dem/integrator.hpp"
+#include "dem/material.hpp"
+#include "dem/pairTable.hpp"
+#include "dem/particles.hpp"
+#include "dem/settings.hpp"
+
+#include <functional>
 #include <string>
+#include <vector>
 
 namespace thermalDEM {
 
@@ -34,5 +42,18 @@ struct StabilityReport
     // Multi-line human-readable summary, one time scale a line.
     std::string text() const;
 };
+
+// The report for the owned particles of p as they are now (coupling fields included), with
+// the per-particle conductance sums sumH of the set-up pass. Throws InputError if dt is not
+// a finite positive value.
+StabilityReport assessStability(const Particles& p, const MaterialTable& mats,
+                                const PairTable& table, std::size_t nPlanes, std::size_t nMeshes,
+                                const std::vector<double>& sumH, const DEMSettings& s,
+                                TemperatureIntegrator integrator);
+
+// Refuse (throw InputError naming the limit and the remedies) a dt above the report's limits,
+// or only log the violation if s.allowUnstableTimeStep.
+void enforceStability(const StabilityReport& r, const DEMSettings& s,
+                      const std::function<void(const std::string&)>& log);
 
 } // namespace thermalDEM

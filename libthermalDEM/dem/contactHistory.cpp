@@ -1,41 +1,40 @@
-// Contact history export and import (System::contactHistory, restoreContactHistory): the
-// state a restart needs beyond positions and velocities. Pairs are keyed by gid, so the
-// records survive any reordering of the particle arrays and any rebuild of the lists.
-#include "dem/system.hpp"
+#include "dem/contactHistory.hpp"
 
 #include <unordered_map>
 
 namespace thermalDEM {
 
-std::vector<System::ContactRecord> System::contactHistory() const
+std::vector<ContactRecord> exportHistory(const Particles& p, const NeighbourList& nl,
+                                         const WallContacts& walls)
 {
     std::vector<ContactRecord> out;
-    for (std::size_t i = 0; i < p_.nOwned; ++i)
+    for (std::size_t i = 0; i < p.nOwned; ++i)
     {
-        for (const HistoryRecord& h : nl_.history(i))
+        for (const HistoryRecord& h : nl.history(i))
         {
-            out.push_back({p_.gid[i], ContactRecord::pair, h.partnerGid, 0, h.state});
+            out.push_back({p.gid[i], ContactRecord::pair, h.partnerGid, 0, h.state});
         }
-        auto walls = [&](const WallList& L, int kind)
+        auto add = [&](const WallList& L, int kind)
         {
             if (L.start.size() <= i + 1) return;
             for (std::uint32_t e = L.start[i]; e < L.start[i + 1]; ++e)
             {
                 if (L.state[e].vn0 == 0) continue;
-                out.push_back({p_.gid[i], kind, std::int64_t(L.wall[e]),
+                out.push_back({p.gid[i], kind, std::int64_t(L.wall[e]),
                                kind == ContactRecord::triangle ? int(L.tri[e]) : 0, L.state[e]});
             }
         };
-        walls(planeList_, ContactRecord::plane);
-        walls(triList_, ContactRecord::triangle);
+        add(walls.planes(), ContactRecord::plane);
+        add(walls.triangles(), ContactRecord::triangle);
     }
     return out;
 }
 
-std::size_t System::restoreContactHistory(const std::vector<ContactRecord>& records)
+std::size_t importHistory(const std::vector<ContactRecord>& records, const Particles& p,
+                          NeighbourList& nl, WallContacts& walls)
 {
     std::unordered_map<std::int64_t, std::size_t> index;
-    for (std::size_t i = 0; i < p_.nOwned; ++i) index[p_.gid[i]] = i;
+    for (std::size_t i = 0; i < p.nOwned; ++i) index[p.gid[i]] = i;
 
     std::unordered_map<std::size_t, std::vector<HistoryRecord>> pairs;
     std::size_t restored = 0;
@@ -49,7 +48,7 @@ std::size_t System::restoreContactHistory(const std::vector<ContactRecord>& reco
             pairs[i].push_back({r.other, r.state});
             continue;
         }
-        WallList& L = r.kind == ContactRecord::plane ? planeList_ : triList_;
+        WallList& L = r.kind == ContactRecord::plane ? walls.planes() : walls.triangles();
         if (L.start.size() <= i + 1) continue;
         for (std::uint32_t e = L.start[i]; e < L.start[i + 1]; ++e)
         {
@@ -63,7 +62,7 @@ std::size_t System::restoreContactHistory(const std::vector<ContactRecord>& reco
     }
     for (auto& [i, h] : pairs)
     {
-        nl_.restore(i, h, p_);
+        nl.restore(i, h, p);
         restored += h.size();
     }
     return restored;

@@ -1,0 +1,38 @@
+// The integrator: velocity Verlet for translation and rotation (forces from the half-step
+// velocity), the drag integrated exactly over each half kick, and the temperature advanced by
+// the selected integrator. Models only compute forces and heat rates; this file moves things.
+//
+// One step of dt:
+//   kickDrift:  v += dt/2 (f/m + g) and drag exactly; omega += dt/2 torque/I;  x += dt v;
+//               then f = fExt, torque = 0, Q = qExt ready for this step's sums
+//   (caller: neighbour check, ghost refresh, contact forces)
+//   kickHeat:   v, omega as above;  T advanced by the temperature integrator
+#pragma once
+
+#include "common/selector.hpp"
+#include "dem/particles.hpp"
+#include "dem/vec3.hpp"
+
+namespace thermalDEM {
+
+enum class TemperatureIntegrator { explicitEuler, exponential };
+
+// "explicit" (seed eq. 14) or "exponential" (convective term exact, stable at any dt).
+const Selector<TemperatureIntegrator>& temperatureIntegrators();
+
+// phi(z) = (1 - exp(-z))/z, the exact-integration weight of a linear relaxation over one step;
+// phi -> 1 for z -> 0 (explicit limit), phi ~ 1/z for z -> inf (relaxed state).
+inline double relaxWeight(double z)
+{
+    return z < 1e-8 ? 1 - 0.5 * z : -std::expm1(-z) / z;
+}
+
+// First half kick and drift of the owned particles; returns true when one of them moved more
+// than half the skin (squared distance > halfSkin2) from its position in xBuild (nullptr: no
+// positions to compare with, returns true).
+bool kickDrift(Particles& p, double dt, const Vec3& gravity, const Vec3* xBuild, double halfSkin2);
+
+// Second half kick and the temperature update of the owned particles.
+void kickHeat(Particles& p, double dt, const Vec3& gravity, TemperatureIntegrator integrator);
+
+} // namespace thermalDEM

@@ -1,0 +1,38 @@
+// Settings of a DEM run (time step, gravity, switches, stability limits, hooks), as given by the
+// caller to System. Plain data; System checks them in initialise().
+#pragma once
+
+#include "dem/vec3.hpp"
+
+#include <functional>
+#include <string>
+
+namespace thermalDEM {
+
+struct DEMSettings
+{
+    double dt = 0;                          // DEM time step [s]
+    Vec3 gravity{0, 0, -9.81};              // [m/s2]
+    double skin = 0;                        // Verlet skin [m]; 0: 0.1 * largest radius
+    bool rollingFriction = true;            // EPSD rolling torque where muRoll > 0
+    bool conduction = true;                 // contact conduction
+    std::string conductionCorrection = "none";      // none | ZhouYuZulli | Morris
+    std::string temperatureIntegrator = "explicit"; // explicit | exponential
+    bool frictionalHeating = false;         // Phi_mu of seed eq. 13
+    bool impactHeating = false;             // Phi_impact of seed eq. 13 (damping work)
+    // Stability
+    double maxImpactSpeed = 0;              // [m/s]; 0: estimated from gravity, size, uFluid
+    double rayleighFraction = 0.3;          // dt <= this * Rayleigh time
+    double contactSteps = 20;               // dt <= Hertz contact time / this
+    bool allowUnstableTimeStep = false;     // opt-out: only log the violation
+    double energyGainTolerance = 0.02;      // contact released faster than e * approach * (1+tol)
+    // Input checks
+    double maxInitialOverlap = 0.05;        // largest overlap / smaller radius at start [-]
+    // Log sink for the stability report etc.; empty: std::clog.
+    std::function<void(const std::string&)> log;
+    // Domain decomposition: called by step() after the drift, before the neighbour check and
+    // the force pass, e.g. to refresh the ghosts' x, v, omega, T from their owners. Empty: none.
+    std::function<void()> afterDrift;
+};
+
+} // namespace thermalDEM
