@@ -31,7 +31,7 @@ double particleReynolds(const DragInput& in)
 double brownLawlerCD(double Re)
 {
     requirePositive("brownLawlerCD", "Re", Re);
-    return 24.0 / Re * (1.0 + 0.150 * std::pow(Re, 0.681)) + 0.407 / (1.0 + 8710.0 / Re);
+    return brownLawlerCDRe(Re) / Re;
 }
 
 double brownLawlerCDRe(double Re)

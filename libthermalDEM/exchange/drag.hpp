@@ -50,13 +50,14 @@ struct DragCoeffs
 // Re_p = eps d |u_f - u_p| / nu_f [-] (seed eq. 8). Throws InputError on bad input.
 double particleReynolds(const DragInput& in);
 
-// Brown & Lawler (2003), J. Environ. Eng. 129(3):222-231; valid Re < 2e5:
-//     C_D = 24/Re (1 + 0.150 Re^0.681) + 0.407 / (1 + 8710/Re)                     [-]
-double brownLawlerCD(double Re);
-
-// C_D Re of Brown & Lawler, finite at Re = 0 (24 there), for beta without a 0/0:
+// Brown & Lawler (2003), J. Environ. Eng. 129(3):222-231; valid Re < 2e5, written once as
+// C_D Re, finite at Re = 0 (24 there), so that beta has no 0/0:
 //     C_D Re = 24 (1 + 0.150 Re^0.681) + 0.407 Re^2 / (Re + 8710)                  [-]
 double brownLawlerCDRe(double Re);
+
+// The same law as C_D = (C_D Re)/Re = 24/Re (1 + 0.150 Re^0.681) + 0.407 / (1 + 8710/Re) [-],
+// Re > 0.
+double brownLawlerCD(double Re);
 
 // Dallavalle's C_D as used by Di Felice (1994): C_D = (0.63 + 4.8 / sqrt(Re))^2   [-]
 double dallavalleCD(double Re);
