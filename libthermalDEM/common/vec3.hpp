@@ -1,4 +1,5 @@
-// Small 3-vector for the DEM engine: plain aggregate of three doubles, all inline.
+// The library's one 3-vector (DEM and exchange): plain aggregate of three doubles, all inline;
+// components by name (x, y, z) or by index (0, 1, 2).
 //
 // Particle fields are stored as std::vector<Vec3> (one array per field, the three components of
 // one particle side by side), which keeps a particle's position in one cache line.
@@ -15,7 +16,13 @@ struct Vec3
     Vec3& operator+=(const Vec3& b) { x += b.x; y += b.y; z += b.z; return *this; }
     Vec3& operator-=(const Vec3& b) { x -= b.x; y -= b.y; z -= b.z; return *this; }
     Vec3& operator*=(double s) { x *= s; y *= s; z *= s; return *this; }
+
+    double operator[](int k) const { return k == 0 ? x : k == 1 ? y : z; }
+    double& operator[](int k) { return k == 0 ? x : k == 1 ? y : z; }
 };
+
+inline bool operator==(const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+inline bool operator!=(const Vec3& a, const Vec3& b) { return !(a == b); }
 
 inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }

@@ -17,7 +17,7 @@
 #include "dem/hertz.hpp"
 #include "dem/material.hpp"
 #include "dem/neighbour.hpp"
-#include "dem/vec3.hpp"
+#include "common/vec3.hpp"
 
 #include <cmath>
 

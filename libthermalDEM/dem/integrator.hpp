@@ -11,7 +11,7 @@
 
 #include "common/selector.hpp"
 #include "dem/particles.hpp"
-#include "dem/vec3.hpp"
+#include "common/vec3.hpp"
 
 namespace thermalDEM {
 

@@ -9,7 +9,7 @@
 // pair's history over by owner and partner gid, so any reordering in between is harmless.
 #pragma once
 
-#include "dem/vec3.hpp"
+#include "common/vec3.hpp"
 
 #include <cstdint>
 #include <vector>

@@ -21,18 +21,18 @@ void checkCell(long c)
 
 } // namespace
 
-std::vector<Vector> dividedPoints(double r)
+std::vector<Vec3> dividedPoints(double r)
 {
     requirePositive("divided", "radius", r);
     const double a = std::cbrt(1.0 / 29.0), b = std::cbrt(15.0 / 29.0);
     const double r1 = r * std::cbrt(0.5 * (a * a * a + b * b * b));
     const double r2 = r * std::cbrt(0.5 * (b * b * b + 1.0));
-    std::vector<Vector> dirs;
+    std::vector<Vec3> dirs;
     for (int k = 0; k < 3; ++k)
     {
         for (double s : {-1.0, 1.0})
         {
-            Vector e{0.0, 0.0, 0.0};
+            Vec3 e{0.0, 0.0, 0.0};
             e[k] = s;
             dirs.push_back(e);
         }
@@ -41,10 +41,10 @@ std::vector<Vector> dividedPoints(double r)
     for (double sx : {-q, q})
         for (double sy : {-q, q})
             for (double sz : {-q, q}) dirs.push_back({sx, sy, sz});
-    std::vector<Vector> pts{{0.0, 0.0, 0.0}};
+    std::vector<Vec3> pts{{0.0, 0.0, 0.0}};
     for (double rr : {r1, r2})
     {
-        for (const Vector& e : dirs) pts.push_back({rr * e[0], rr * e[1], rr * e[2]});
+        for (const Vec3& e : dirs) pts.push_back({rr * e[0], rr * e[1], rr * e[2]});
     }
     return pts;
 }
@@ -75,7 +75,7 @@ ParticleCellMap divided(const SphereSet& p, const CellLocator& locate)
     m.offset.reserve(p.n + 1);
     m.offset.push_back(0);
     std::vector<long> hits;
-    static const std::vector<Vector> unit = dividedPoints(1.0);
+    static const std::vector<Vec3> unit = dividedPoints(1.0);
     for (std::size_t i = 0; i < p.n; ++i)
     {
         if (!(p.radius[i] > 0.0) || !std::isfinite(p.radius[i]))
@@ -84,9 +84,9 @@ ParticleCellMap divided(const SphereSet& p, const CellLocator& locate)
         }
         const double r = p.radius[i];
         hits.clear();
-        for (const Vector& o : unit)
+        for (const Vec3& o : unit)
         {
-            const Vector x{p.centre[i][0] + r * o[0], p.centre[i][1] + r * o[1],
+            const Vec3 x{p.centre[i][0] + r * o[0], p.centre[i][1] + r * o[1],
                            p.centre[i][2] + r * o[2]};
             const long c = locate(x);
             checkCell(c);

@@ -29,7 +29,7 @@ namespace thermalDEM {
 namespace exchange {
 
 // Index of the cell containing x, or -1 if x is outside the mesh.
-using CellLocator = std::function<long(const Vector& x)>;
+using CellLocator = std::function<long(const Vec3& x)>;
 
 // Pairs of particle i: cell[k], weight[k] for k in [offset[i], offset[i+1]).
 struct ParticleCellMap
@@ -53,7 +53,7 @@ const Selector<CellMapping>& cellMappings();
 CellMapping selectCellMapping(const std::string& name);
 
 // The 29 offsets of the divided scheme for a particle of radius r, the centre first [m].
-std::vector<Vector> dividedPoints(double r);
+std::vector<Vec3> dividedPoints(double r);
 
 // Particle volume per cell [m3]: sum_i weight_ik 4/3 pi r_i^3.
 std::vector<double> cellSolidVolume(const ParticleCellMap& map, const SphereSet& particles,

@@ -15,7 +15,7 @@ double sphereVolume(double d)
     return pi * d * d * d / 6.0;
 }
 
-Vector pressureGradientForce(double d, const Vector& gradP)
+Vec3 pressureGradientForce(double d, const Vec3& gradP)
 {
     const double V = sphereVolume(d);
     return {-V * gradP[0], -V * gradP[1], -V * gradP[2]};
@@ -30,7 +30,7 @@ double addedMass(double d, double rhoF, const AddedMass& am)
     return am.Ca * rhoF * sphereVolume(d);
 }
 
-Vector addedMassForce(double d, double rhoF, const Vector& DufDt, const Vector& dupdt,
+Vec3 addedMassForce(double d, double rhoF, const Vec3& DufDt, const Vec3& dupdt,
                       const AddedMass& am)
 {
     const double ma = addedMass(d, rhoF, am);

@@ -1,5 +1,5 @@
 // Fluid forces on a particle other than drag: pressure gradient (carries buoyancy) and the
-// optional added (virtual) mass. SI units; vectors as std::array<double, 3>.
+// optional added (virtual) mass. SI units; vectors as Vec3.
 #pragma once
 
 #include "exchange/sphereGeometry.hpp"
@@ -18,7 +18,7 @@ double sphereVolume(double d);
 // In a fluidised bed grad(p) also carries the drag the bed exerts on the fluid; that part acts
 // on every particle through this term (see exchange/equilibrium.hpp for what it does to the bed).
 // Reference: Anderson & Jackson (1967); Zhou, Kuang, Chu & Yu (2010) J. Fluid Mech. 661:482.
-Vector pressureGradientForce(double d, const Vector& gradP);
+Vec3 pressureGradientForce(double d, const Vec3& gradP);
 
 // Added mass, OFF by default. With it, the particle is accelerated as if it carried a mass
 //     m_a = C_a rho_f V_p                 (C_a = 0.5 for an isolated sphere)           [kg]
@@ -37,7 +37,7 @@ struct AddedMass
 double addedMass(double d, double rhoF, const AddedMass& am = AddedMass());
 
 // F_a = m_a (Du_f/Dt - du_p/dt) [N]; zero when disabled.
-Vector addedMassForce(double d, double rhoF, const Vector& DufDt, const Vector& dupdt,
+Vec3 addedMassForce(double d, double rhoF, const Vec3& DufDt, const Vec3& dupdt,
                       const AddedMass& am = AddedMass());
 
 } // namespace exchange

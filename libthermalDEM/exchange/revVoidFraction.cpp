@@ -4,6 +4,7 @@
 #include "exchange/inputChecks.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace thermalDEM {
@@ -60,7 +61,7 @@ public:
 
     // Call f(j) for every particle j in the 27 cells around point x.
     template<class F>
-    void forNeighbours(const Vector& x, F&& f) const
+    void forNeighbours(const Vec3& x, F&& f) const
     {
         const std::array<long, 3> c = coord(x);
         for (long i = std::max(c[0] - 1, 0L); i <= std::min(c[0] + 1, dim_[0] - 1); ++i)
@@ -73,7 +74,7 @@ public:
     }
 
 private:
-    std::array<long, 3> coord(const Vector& x) const
+    std::array<long, 3> coord(const Vec3& x) const
     {
         std::array<long, 3> c;
         for (int k = 0; k < 3; ++k)
@@ -88,13 +89,13 @@ private:
         return static_cast<std::size_t>((c[2] * dim_[1] + c[1]) * dim_[0] + c[0]);
     }
 
-    std::array<double, 3> lo_, hi_;
+    Vec3 lo_, hi_;
     std::array<long, 3> dim_;
     double h_;
     std::vector<std::size_t> start_, order_, cellOf_;
 };
 
-double distance(const Vector& a, const Vector& b)
+double distance(const Vec3& a, const Vec3& b)
 {
     const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
     return std::sqrt(dx * dx + dy * dy + dz * dz);
@@ -147,7 +148,7 @@ std::vector<double> revVoidFraction(const SphereSet& p, const REVSettings& rev,
     std::vector<double> eps(p.n);
     for (std::size_t i = 0; i < p.n; ++i)
     {
-        const Vector& xi = p.centre[i];
+        const Vec3& xi = p.centre[i];
         double Vs = 0.0;
         cells.forNeighbours(xi, [&](std::size_t j) {
             const double rj = p.radius[j];

@@ -13,10 +13,8 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-double dot(const Vector& a, const Vector& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 // Distance from x to the wall, positive on the fluid side, and the unit normal.
-double signedDistance(const Vector& x, const WallPlane& w, Vector& n)
+double signedDistance(const Vec3& x, const WallPlane& w, Vec3& n)
 {
     const double len = std::sqrt(dot(w.normal, w.normal));
     if (!(len > 0.0) || !std::isfinite(len))
@@ -25,7 +23,7 @@ double signedDistance(const Vector& x, const WallPlane& w, Vector& n)
                          + " " + str(w.normal[2]) + ")", "a non-zero finite vector");
     }
     n = {w.normal[0] / len, w.normal[1] / len, w.normal[2] / len};
-    const Vector dx{x[0] - w.point[0], x[1] - w.point[1], x[2] - w.point[2]};
+    const Vec3 dx{x[0] - w.point[0], x[1] - w.point[1], x[2] - w.point[2]};
     return dot(n, dx);
 }
 
@@ -134,15 +132,15 @@ std::vector<Point2> clip(const std::vector<Point2>& poly, double alpha, double b
 // Volume of the sphere (radius R, centre at the origin) on the fluid side n_k . y >= -h_k of
 // every wall k, by slices normal to n_0: each slice is a disc cut by half-planes (a convex
 // polygon), whose area is exact; the slices are integrated by adaptive Simpson.
-double slicedVolume(double R, const std::vector<double>& h, const std::vector<Vector>& n)
+double slicedVolume(double R, const std::vector<double>& h, const std::vector<Vec3>& n)
 {
-    const Vector& e3 = n[0];
-    const Vector t0 = std::abs(e3[0]) < 0.9 ? Vector{1.0, 0.0, 0.0} : Vector{0.0, 1.0, 0.0};
-    Vector e1{e3[1] * t0[2] - e3[2] * t0[1], e3[2] * t0[0] - e3[0] * t0[2],
+    const Vec3& e3 = n[0];
+    const Vec3 t0 = std::abs(e3[0]) < 0.9 ? Vec3{1.0, 0.0, 0.0} : Vec3{0.0, 1.0, 0.0};
+    Vec3 e1{e3[1] * t0[2] - e3[2] * t0[1], e3[2] * t0[0] - e3[0] * t0[2],
               e3[0] * t0[1] - e3[1] * t0[0]};
     const double l1 = std::sqrt(dot(e1, e1));
     e1 = {e1[0] / l1, e1[1] / l1, e1[2] / l1};
-    const Vector e2{e3[1] * e1[2] - e3[2] * e1[1], e3[2] * e1[0] - e3[0] * e1[2],
+    const Vec3 e2{e3[1] * e1[2] - e3[2] * e1[1], e3[2] * e1[0] - e3[0] * e1[2],
                     e3[0] * e1[1] - e3[1] * e1[0]};
     const double tLo = std::max(-R, -h[0]);
     if (tLo >= R) return 0.0;
@@ -205,7 +203,7 @@ double doublyCutVolume(double R, double h1, double h2, double cosTheta)
 
 } // namespace
 
-SphereSet::SphereSet(const std::vector<Vector>& c, const std::vector<double>& r)
+SphereSet::SphereSet(const std::vector<Vec3>& c, const std::vector<double>& r)
 :
     centre(c.data()), radius(r.data()), n(c.size())
 {
@@ -236,15 +234,15 @@ double sphereSphereIntersectionVolume(double R, double r, double c)
                          - 3.0 * R * R) / (12.0 * c);
 }
 
-double clippedSphereVolume(const Vector& x, double R, const std::vector<WallPlane>& walls)
+double clippedSphereVolume(const Vec3& x, double R, const std::vector<WallPlane>& walls)
 {
     requirePositive("clippedSphereVolume", "radius", R);
     double V = ballVolume(R);
     std::vector<double> h;
-    std::vector<Vector> n;
+    std::vector<Vec3> n;
     for (const WallPlane& w : walls)
     {
-        Vector nw;
+        Vec3 nw;
         const double d = signedDistance(x, w, nw);
         if (d >= R) continue;  // the wall does not cut this sphere
         h.push_back(d);

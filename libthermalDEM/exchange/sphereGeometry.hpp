@@ -1,32 +1,35 @@
 // Exact volumes of spheres cut by spheres and planes, for the void fraction (REV) method.
 #pragma once
 
-#include <array>
+#include "common/vec3.hpp"
+
 #include <cstddef>
 #include <vector>
 
 namespace thermalDEM {
 namespace exchange {
 
-using Vector = std::array<double, 3>;
+// The old name of Vec3, still used by the solver (thermalDEMCloud.C); to be removed once the
+// solver says Vec3.
+using Vector = Vec3;
 
 // A plane wall: the fluid is on the side the normal points to, {x : normal . (x - point) >= 0}.
 // normal need not be of unit length (it is normalised), but must not be zero.
 struct WallPlane
 {
-    Vector point;
-    Vector normal;
+    Vec3 point;
+    Vec3 normal;
 };
 
 // Particle spheres as plain arrays (no DEM class): n centres [m] and n radii [m].
 struct SphereSet
 {
-    const Vector* centre;
+    const Vec3* centre;
     const double* radius;
     std::size_t n;
 
-    SphereSet(const Vector* c, const double* r, std::size_t count) : centre(c), radius(r), n(count) {}
-    SphereSet(const std::vector<Vector>& c, const std::vector<double>& r);  // sizes must agree
+    SphereSet(const Vec3* c, const double* r, std::size_t count) : centre(c), radius(r), n(count) {}
+    SphereSet(const std::vector<Vec3>& c, const std::vector<double>& r);  // sizes must agree
 };
 
 // Volume of a sphere of radius R: 4/3 pi R^3 [m3]
@@ -52,7 +55,7 @@ double sphereSphereIntersectionVolume(double R, double r, double c);
 //    each an exact disc-polygon intersection area, integrated.
 // Integrals by adaptive Simpson to 1e-10 of the ball's volume. Centres beyond a wall are allowed
 // (the result may then be 0).
-double clippedSphereVolume(const Vector& x, double R, const std::vector<WallPlane>& walls);
+double clippedSphereVolume(const Vec3& x, double R, const std::vector<WallPlane>& walls);
 
 } // namespace exchange
 } // namespace thermalDEM

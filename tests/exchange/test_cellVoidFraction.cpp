@@ -21,7 +21,7 @@ struct Grid
 {
     double x0, h;
     long n;
-    long operator()(const Vector& x) const
+    long operator()(const Vec3& x) const
     {
         long c[3];
         for (int k = 0; k < 3; ++k)
@@ -44,7 +44,7 @@ TEST(DividedPoints, momentsOfTheScheme)
     const double r = 1.0;
     const auto pts = dividedPoints(r);
     ASSERT_EQ(pts.size(), 29u);
-    Vector c{0, 0, 0};
+    Vec3 c{0, 0, 0};
     double m2 = 0.0;
     for (const auto& p : pts)
     {
@@ -67,7 +67,7 @@ TEST(CellMapping, latticeGivesPackingFraction)
     // put each whole particle in its own cell, so eps = 1 - pi/6 in every cell (rounding only).
     const double h = 1.5e-3;
     const Grid grid{0.0, h, 6};
-    std::vector<Vector> x;
+    std::vector<Vec3> x;
     for (int i = 0; i < 6; ++i)
         for (int j = 0; j < 6; ++j)
             for (int k = 0; k < 6; ++k) x.push_back({(i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h});
@@ -86,7 +86,7 @@ TEST(CellMapping, volumeIsConserved)
     // 200 particles at arbitrary positions well inside the grid, cells about the particle size:
     // the cells receive exactly the particles' volume (weights sum to 1; rounding only)
     const Grid grid{-0.01, 1.7e-3, 12};
-    std::vector<Vector> x;
+    std::vector<Vec3> x;
     std::vector<double> r;
     for (int i = 0; i < 200; ++i)
     {
@@ -116,7 +116,7 @@ TEST(CellMapping, dividedSplitsAParticleOnAFace)
     // centre puts it all right; divided puts the centre, and per shell the +x point, the 4 points
     // with no x offset and the 4 diagonals with +x, on the right: 19/29 = 0.655 (exact count).
     const Grid grid{-1e-2, 1e-2, 2};
-    const std::vector<Vector> x{{1e-12, 5e-3, 5e-3}};
+    const std::vector<Vec3> x{{1e-12, 5e-3, 5e-3}};
     const std::vector<double> r{1e-3};
     const auto vc = cellSolidVolume(centre({x, r}, grid), {x, r}, 8);
     const auto vd = cellSolidVolume(divided({x, r}, grid), {x, r}, 8);
@@ -132,13 +132,13 @@ TEST(CellMapping, pointsOutsideTheMeshGiveTheirShareToTheRest)
     // a particle whose centre is inside, 0.4 r from the mesh's face x = 0: the points beyond the
     // face are dropped and the particle's whole volume stays in the mesh
     const Grid grid{0.0, 1e-2, 1};
-    const std::vector<Vector> x{{0.4e-3, 5e-3, 5e-3}};
+    const std::vector<Vec3> x{{0.4e-3, 5e-3, 5e-3}};
     const std::vector<double> r{1e-3};
     const auto map = divided({x, r}, grid);
     ASSERT_EQ(map.cell.size(), 1u);
     EXPECT_NEAR(map.weight[0], 1.0, 1e-15);
     // a particle wholly outside gets no pair
-    const std::vector<Vector> out{{-5e-3, 5e-3, 5e-3}};
+    const std::vector<Vec3> out{{-5e-3, 5e-3, 5e-3}};
     EXPECT_TRUE(divided({out, r}, grid).cell.empty());
     EXPECT_TRUE(centre({out, r}, grid).cell.empty());
 }
@@ -150,11 +150,11 @@ TEST(CellMapping, partsOfTheMeshRenormalisedByTheTotalCountGiveTheWholeMap)
     // decomposed case see their cells only). Each half's weights times its count of inside
     // points over the two halves' total give the whole grid's weights, to round-off.
     const Grid grid{-1e-2, 1e-2, 2};
-    const std::vector<Vector> x{{-9.5e-3, 3e-4, 5e-3}};
+    const std::vector<Vec3> x{{-9.5e-3, 3e-4, 5e-3}};
     const std::vector<double> r{1e-3};
     auto half = [&](bool left)
     {
-        return [&grid, left](const Vector& q) -> long
+        return [&grid, left](const Vec3& q) -> long
         { return (q[1] < 0.0) == left ? grid(q) : -1; };
     };
     const auto whole = divided({x, r}, grid);
@@ -185,10 +185,10 @@ TEST(CellMapping, badInput)
         EXPECT_EQ(e.keyword(), "voidFractionModel");
         EXPECT_EQ(e.valid(), "one of (centre divided)");
     }
-    const std::vector<Vector> x{{0, 0, 0}};
+    const std::vector<Vec3> x{{0, 0, 0}};
     const std::vector<double> r{1e-3};
-    EXPECT_THROW(centre({x, r}, [](const Vector&) { return -5L; }), InputError);
-    const auto map = centre({x, r}, [](const Vector&) { return 0L; });
+    EXPECT_THROW(centre({x, r}, [](const Vec3&) { return -5L; }), InputError);
+    const auto map = centre({x, r}, [](const Vec3&) { return 0L; });
     try
     {
         cellVoidFraction(map, {x, r}, {-1.0});

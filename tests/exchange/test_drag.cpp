@@ -103,7 +103,7 @@ TEST(WenYu, formAndCap)
 TEST(BrownLawler, terminalVelocityByIntegration)
 {
     const double V = sphereVolume(d), m = rhoP * V;
-    const Vector gradPWaterAtRest{0.0, 0.0, -rhoF * g};  // dp/dz = -rho g
+    const Vec3 gradPWaterAtRest{0.0, 0.0, -rhoF * g};  // dp/dz = -rho g
     const double Fp = pressureGradientForce(d, gradPWaterAtRest)[2];
     // buoyancy is 37 % of the weight: rho_f/rho_p = 0.3704 exactly
     EXPECT_NEAR(Fp / (m * g), rhoF / rhoP, 1e-12);

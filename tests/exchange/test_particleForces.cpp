@@ -18,8 +18,8 @@ constexpr double d = 1.5e-3, rhoP = 2700.0, rhoF = 1000.0, nuF = 1e-6, g = 9.81;
 
 TEST(PressureGradientForce, isMinusVolumeTimesGradient)
 {
-    const Vector gradP{120.0, -30.0, -rhoF * g - 5000.0};  // arbitrary gradient [Pa/m]
-    const Vector F = pressureGradientForce(d, gradP);
+    const Vec3 gradP{120.0, -30.0, -rhoF * g - 5000.0};  // arbitrary gradient [Pa/m]
+    const Vec3 F = pressureGradientForce(d, gradP);
     const double V = pi * d * d * d / 6.0;
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(F[k], -V * gradP[k], 1e-15);  // rounding only
     EXPECT_THROW(pressureGradientForce(-d, gradP), InputError);
@@ -27,7 +27,7 @@ TEST(PressureGradientForce, isMinusVolumeTimesGradient)
 
 TEST(AddedMass, offByDefaultAndHalfTheDisplacedMassWhenOn)
 {
-    const Vector a{0.0, 0.0, 3.0}, b{0.0, 0.0, 1.0};
+    const Vec3 a{0.0, 0.0, 3.0}, b{0.0, 0.0, 1.0};
     EXPECT_EQ(addedMass(d, rhoF), 0.0);  // disabled: exactly zero
     EXPECT_EQ(addedMassForce(d, rhoF, a, b)[2], 0.0);
     const AddedMass on{true, 0.5};

@@ -16,7 +16,7 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-double dist(const Vector& a, const Vector& b)
+double dist(const Vec3& a, const Vec3& b)
 {
     return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1])
                      + (a[2] - b[2]) * (a[2] - b[2]));
@@ -47,7 +47,7 @@ TEST(SphereGeometry, lensAndCapClosedForms)
 
 TEST(SphereGeometry, clippedByWallsAnalytic)
 {
-    const Vector o{0.0, 0.0, 0.0};
+    const Vec3 o{0.0, 0.0, 0.0};
     const double R = 1.0, V = ballVolume(R);
     // one wall at distance 0.3 below the centre: ball minus a cap of height 0.7 (exact)
     EXPECT_NEAR(clippedSphereVolume(o, R, {{{0, 0, -0.3}, {0, 0, 1}}}),
@@ -65,7 +65,7 @@ TEST(SphereGeometry, clippedByWallsAnalytic)
 TEST(SphereGeometry, twoWallsOffCentreAgainstMonteCarlo)
 {
     // walls x = -0.4 and y = -0.6 (fluid at larger x, y) cut a unit ball; their caps overlap.
-    const Vector o{0.0, 0.0, 0.0};
+    const Vec3 o{0.0, 0.0, 0.0};
     const std::vector<WallPlane> walls{{{-0.4, 0, 0}, {1, 0, 0}}, {{0, -0.6, 0}, {0, 1, 0}}};
     std::mt19937_64 gen(7);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -86,7 +86,7 @@ TEST(SphereGeometry, twoWallsOffCentreAgainstMonteCarlo)
 
 TEST(SphereGeometry, threeAndFourWalls)
 {
-    const Vector o{0.0, 0.0, 0.0};
+    const Vec3 o{0.0, 0.0, 0.0};
     const double V = ballVolume(1.0);
     // three orthogonal walls through the centre: an octant (slices integrated to 1e-10)
     EXPECT_NEAR(clippedSphereVolume(o, 1.0, {{o, {1, 0, 0}}, {o, {0, 1, 0}}, {o, {0, 0, 1}}}),
@@ -111,7 +111,7 @@ TEST(SphereGeometry, threeAndFourWalls)
 
 TEST(REVVoidFraction, oneParticleAlone)
 {
-    const std::vector<Vector> x{{0.1, 0.2, 0.3}};
+    const std::vector<Vec3> x{{0.1, 0.2, 0.3}};
     const std::vector<double> r{0.75e-3};
     const double R = 3e-3;
     const auto eps = revVoidFraction({x, r}, {R});
@@ -130,7 +130,7 @@ TEST(REVVoidFraction, simpleCubicLattice)
     for (double Ra : {4.0, 8.0})
     {
         const int M = int(Ra) + 2;
-        std::vector<Vector> x;
+        std::vector<Vec3> x;
         for (int i = -M; i <= M; ++i)
             for (int j = -M; j <= M; ++j)
                 for (int k = -M; k <= M; ++k) x.push_back({i * a, j * a, k * a});
@@ -152,21 +152,21 @@ TEST(REVVoidFraction, particleCutByWall)
     const std::vector<WallPlane> wall{{{0, 0, 0}, {0, 0, 1}}};
     // resting on the wall (centre at z = r): REV loses a cap of height R - r, particle whole
     {
-        const std::vector<Vector> x{{0, 0, r}};
+        const std::vector<Vec3> x{{0, 0, r}};
         const double e = 1.0 - ballVolume(r) / (ballVolume(R) - sphericalCapVolume(R, R - r));
         EXPECT_NEAR(revVoidFraction({x, rad}, {R}, wall)[0], e, 1e-13);  // exact formulas
     }
     // overlapping the wall by 10 % of r (particle wholly inside the REV): exact both ways
     {
         const double z = 0.9 * r;
-        const std::vector<Vector> x{{0, 0, z}};
+        const std::vector<Vec3> x{{0, 0, z}};
         const double e = 1.0 - (ballVolume(r) - sphericalCapVolume(r, r - z))
                              / (ballVolume(R) - sphericalCapVolume(R, R - z));
         EXPECT_NEAR(revVoidFraction({x, rad}, {R}, wall)[0], e, 1e-13);
     }
     // far from the wall (z > R) nothing is clipped
     {
-        const std::vector<Vector> x{{0, 0, 1.1 * R}};
+        const std::vector<Vec3> x{{0, 0, 1.1 * R}};
         EXPECT_NEAR(revVoidFraction({x, rad}, {R}, wall)[0], 1.0 - std::pow(r / R, 3), 1e-14);
     }
 }
@@ -176,14 +176,14 @@ namespace {
 // Random sequential addition of non-overlapping spheres, radii uniform in [rMin, rMax], centres
 // at least r from the faces of the box [0, L]^3, until nTarget placed or too many misses.
 void randomPack(double L, double rMin, double rMax, std::size_t nTarget, unsigned seed,
-                std::vector<Vector>& x, std::vector<double>& r)
+                std::vector<Vec3>& x, std::vector<double>& r)
 {
     std::mt19937_64 gen(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     for (int tries = 0; tries < 2000000 && x.size() < nTarget; ++tries)
     {
         const double ri = rMin + (rMax - rMin) * u(gen);
-        const Vector xi{ri + (L - 2 * ri) * u(gen), ri + (L - 2 * ri) * u(gen),
+        const Vec3 xi{ri + (L - 2 * ri) * u(gen), ri + (L - 2 * ri) * u(gen),
                         ri + (L - 2 * ri) * u(gen)};
         bool ok = true;
         for (std::size_t j = 0; j < x.size() && ok; ++j) ok = dist(xi, x[j]) >= ri + r[j];
@@ -197,7 +197,7 @@ void randomPack(double L, double rMin, double rMax, std::size_t nTarget, unsigne
 
 // Monte Carlo porosity of the REV of particle i on the fluid side of the walls, with its
 // standard error.
-void monteCarlo(const std::vector<Vector>& x, const std::vector<double>& r, std::size_t i,
+void monteCarlo(const std::vector<Vec3>& x, const std::vector<double>& r, std::size_t i,
                 double R, const std::vector<WallPlane>& walls, int n, unsigned seed, double& eps,
                 double& se)
 {
@@ -209,7 +209,7 @@ void monteCarlo(const std::vector<Vector>& x, const std::vector<double>& r, std:
     long in = 0, solid = 0;
     for (int k = 0; k < n; ++k)
     {
-        const Vector p{x[i][0] + u(gen), x[i][1] + u(gen), x[i][2] + u(gen)};
+        const Vec3 p{x[i][0] + u(gen), x[i][1] + u(gen), x[i][2] + u(gen)};
         if (dist(p, x[i]) > R) continue;
         bool fluid = true;
         for (const WallPlane& w : walls)
@@ -239,7 +239,7 @@ TEST(REVVoidFraction, randomPacksAgainstMonteCarlo)
 {
     // polydisperse pack (r 0.5 .. 0.9 mm) in a 15 mm box, solid fraction about 0.3, REV 3 mm
     const double L = 15e-3, R = 3e-3;
-    std::vector<Vector> x;
+    std::vector<Vec3> x;
     std::vector<double> r;
     randomPack(L, 0.5e-3, 0.9e-3, 1400, 11, x, r);
     ASSERT_GT(x.size(), 800u);
@@ -290,7 +290,7 @@ TEST(REVVoidFraction, randomPacksAgainstMonteCarlo)
 TEST(REVVoidFraction, cellListMatchesBruteForce)
 {
     const double L = 12e-3, R = 2.5e-3;
-    std::vector<Vector> x;
+    std::vector<Vec3> x;
     std::vector<double> r;
     randomPack(L, 0.4e-3, 0.8e-3, 900, 3, x, r);
     const auto eps = revVoidFraction({x, r}, {R});
@@ -307,7 +307,7 @@ TEST(REVVoidFraction, cellListMatchesBruteForce)
 
 TEST(REVVoidFraction, badInput)
 {
-    const std::vector<Vector> x{{0, 0, 0}, {1e-3, 0, 0}};
+    const std::vector<Vec3> x{{0, 0, 0}, {1e-3, 0, 0}};
     try
     {
         revVoidFraction({x, std::vector<double>{0.5e-3, -0.5e-3}}, {3e-3});
