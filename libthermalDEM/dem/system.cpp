@@ -26,6 +26,13 @@ void System::log(const std::string& s) const
 
 std::int64_t System::addParticle(const ParticleInit& q, bool ghost)
 {
+    const std::int64_t gid = append(q, ghost);
+    if (initialised_) rebuildLists();
+    return gid;
+}
+
+std::int64_t System::append(const ParticleInit& q, bool ghost)
+{
     if (q.material < 0 || q.material >= mats_.size())
     {
         throw InputError("particle " + str(q.gid), "material", str(q.material),
@@ -36,7 +43,6 @@ std::int64_t System::addParticle(const ParticleInit& q, bool ghost)
     nextGid_ = std::max(nextGid_, c.gid + 1);
     const Material& m = mats_[c.material];
     p_.add(c, m.rho, m.cp, ghost);
-    if (initialised_) rebuildLists();
     return c.gid;
 }
 
@@ -183,6 +189,90 @@ std::size_t System::insertParticle(const ParticleRecord& r, bool ghost)
     restoreFields(p_, i, r);
     if (initialised_) restoreHistory(p_, i, r, nl_, walls_);
     return i;
+}
+
+System::CouplingFields System::coupling()
+{
+    return {p_.nOwned, p_.fExt.data(), p_.qExt.data(), p_.beta.data(), p_.uFluid.data(),
+            p_.hS.data(), p_.TFluid.data()};
+}
+
+System::FluidExchange System::takeFluidExchange()
+{
+    FluidExchange x{p_.fluidImpulse, p_.fluidHeat};
+    resetExchange();
+    return x;
+}
+
+void System::replaceGhosts(const std::vector<ParticleInit>& ghosts)
+{
+    p_.resize(p_.nOwned);
+    for (const ParticleInit& g : ghosts) append(g, true);
+    if (initialised_) rebuildLists();
+}
+
+void System::refreshGhosts(const std::vector<std::size_t>& index,
+                           const std::vector<GhostState>& state)
+{
+    for (std::size_t k = 0; k < index.size(); ++k)
+    {
+        const std::size_t g = index[k];
+        if (g < p_.nOwned || g >= p_.size())
+            throw InputError("refreshGhosts", "index", str(g),
+                             "a ghost index in [" + str(p_.nOwned) + ", " + str(p_.size()) + ")");
+        p_.x[g] = state[k].x;
+        p_.v[g] = state[k].v;
+        p_.omega[g] = state[k].omega;
+        p_.T[g] = state[k].T;
+    }
+}
+
+std::vector<ParticleRecord> System::removeOwned(const std::vector<std::size_t>& indices,
+                                                bool keepAsGhosts)
+{
+    const std::size_t n = p_.nOwned;
+    std::vector<char> leaving(n, 0);
+    std::vector<ParticleRecord> out;
+    for (std::size_t i : indices)
+    {
+        if (i >= n || leaving[i])
+            throw InputError("removeOwned", "index", str(i),
+                             "distinct owned indices in [0, " + str(n) + ")");
+        leaving[i] = 1;
+        out.push_back(recordOf(p_, i, nl_, walls_));
+    }
+    std::vector<std::size_t> order;
+    order.reserve(p_.size());
+    for (std::size_t i = 0; i < n; ++i) if (!leaving[i]) order.push_back(i);
+    const std::size_t nStay = order.size();
+    if (keepAsGhosts) order.insert(order.end(), indices.begin(), indices.end());
+    for (std::size_t i = n; i < p_.size(); ++i) order.push_back(i);
+    p_.permute(order);
+    p_.nOwned = nStay;
+    if (initialised_) rebuildLists();
+    return out;
+}
+
+void System::insertOwned(const std::vector<ParticleRecord>& records)
+{
+    std::vector<std::size_t> at;
+    for (const ParticleRecord& r : records)
+    {
+        for (std::size_t g = p_.nOwned; g < p_.size(); ++g)
+            if (p_.gid[g] == r.init.gid) { p_.remove(g); break; }
+        append(r.init, false);
+    }
+    // owned particles were appended at the end of the owned range, ghosts moved behind them
+    for (const ParticleRecord& r : records)
+    {
+        const std::size_t i = std::size_t(indexOf(r.init.gid));
+        restoreFields(p_, i, r);
+        at.push_back(i);
+    }
+    if (!initialised_) return;
+    rebuildLists();
+    for (std::size_t k = 0; k < records.size(); ++k)
+        restoreHistory(p_, at[k], records[k], nl_, walls_);
 }
 
 long System::indexOf(std::int64_t gid) const

@@ -58,9 +58,12 @@ public:
     void step();
     void run(long n);
 
-    // Access
+    // Access. The mutable particles() is to be removed: callers should use the narrow calls
+    // below (coupling(), takeFluidExchange(), replaceGhosts(), refreshGhosts(), removeOwned(),
+    // insertOwned()) and view() to read.
     Particles& particles() { return p_; }
     const Particles& particles() const { return p_; }
+    const Particles& view() const { return p_; }
     const MaterialTable& materials() const { return mats_; }
     const DEMSettings& settings() const { return set_; }
     const StabilityReport& stability() const { return report_; }
@@ -96,6 +99,47 @@ public:
     ParticleRecord extractParticle(std::size_t i);
     std::size_t insertParticle(const ParticleRecord& r, bool ghost = false);
 
+    // --- Narrow API for the coupling and for a domain-decomposed caller ------------------
+    // Each replaces a direct edit of particles() by the solver (thermalDEMCloud*.C):
+
+    // The coupling fields of the owned particles, writable, nothing else. Replaces the
+    // writes P.fExt[i], P.qExt[i], P.beta[i], P.uFluid[i], P.hS[i], P.TFluid[i].
+    struct CouplingFields
+    {
+        std::size_t n;                  // owned particles
+        Vec3* fExt; double* qExt; double* beta; Vec3* uFluid; double* hS; double* TFluid;
+    };
+    CouplingFields coupling();
+
+    // What the fluid takes: fluidImpulse [N s] and fluidHeat [J] of every particle (owned,
+    // then ghosts) accumulated since the last call, zeroed here. Replaces reading
+    // P.fluidImpulse, P.fluidHeat then resetExchange().
+    struct FluidExchange { std::vector<Vec3> impulse; std::vector<double> heat; };
+    FluidExchange takeFluidExchange();
+
+    // Replace all ghosts by these and build the lists once (history of ghost pairs that stay,
+    // same gids, carried over). Replaces P.resize(P.nOwned), P.add(..., true) and the last
+    // addParticle(.., true) or the extractParticle(P.nOwned) trick of exchangeGhosts.
+    void replaceGhosts(const std::vector<ParticleInit>& ghosts);
+
+    // New x, v, omega, T of ghosts: state[k] goes to particle index[k] (>= nOwned). Replaces
+    // the writes P.x[g], P.v[g], P.omega[g], P.T[g] of refreshGhosts.
+    struct GhostState { Vec3 x, v, omega; double T = 0; };
+    void refreshGhosts(const std::vector<std::size_t>& index, const std::vector<GhostState>& state);
+
+    // Take the owned particles at these indices out, with their contact history (records in
+    // the order given); the others keep their order. keepAsGhosts: they stay as ghosts (after
+    // the other owned particles) so that pairs with them keep their history until the next
+    // replaceGhosts(). Replaces P.permute(order), P.nOwned = nStay and the history gathering
+    // of migrate.
+    std::vector<ParticleRecord> removeOwned(const std::vector<std::size_t>& indices,
+                                            bool keepAsGhosts = false);
+
+    // Put records in as owned particles (a ghost of the same gid is replaced), build the lists
+    // once and restore their history. Replaces P.remove(g) + insertParticle(r, false) of
+    // migrate; appended in the order given.
+    void insertOwned(const std::vector<ParticleRecord>& records);
+
     // Contact history of every touching contact of the owned particles, for restart (and
     // migration): what a run must carry to continue bit for bit (dem/contactHistory.hpp).
     using ContactRecord = thermalDEM::ContactRecord;
@@ -126,6 +170,8 @@ private:
     std::int64_t nextGid_ = 0;
     bool initialised_ = false;
 
+    // Append a particle to the arrays (checks its material, assigns a gid); no list build.
+    std::int64_t append(const ParticleInit& p, bool ghost);
     void assessStability();
     void rebuildLists();
     // Contact forces, torques and heat rates of all particles; f = fExt, torque = 0, Q = qExt

@@ -1,0 +1,181 @@
+// The narrow API of System for the coupling and for a domain-decomposed caller: each call
+// does what the direct edit of the particle arrays it replaces did.
+#include "impact.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace thermalDEM;
+using namespace thermalDEM::test;
+
+namespace {
+
+System glassSystem()
+{
+    MaterialTable mats;
+    Material m = material("glass", 1e7, 0.3, 2500, 0.3, 0.5);
+    m.muRoll = 0.05;
+    mats.add(m);
+    DEMSettings s = quietSettings(2e-6);
+    s.gravity = {0, 0, -9.81};
+    return System(mats, s);
+}
+
+// The pyramid of test_migration.cpp: three particles, two pair contacts and a floor.
+System pyramid()
+{
+    System sys = glassSystem();
+    ParticleInit a, b, c;
+    a.radius = b.radius = c.radius = 1e-3;
+    a.x = {-1.0005e-3, 0, 0.9995e-3};
+    c.x = {1.0005e-3, 0, 0.9995e-3};
+    b.x = {0, 0, 0.9995e-3 + 1.7315e-3};
+    a.v = {-0.01, 0.003, 0};
+    b.v = {0.002, -0.004, -0.01};
+    c.omega = {0, 5, 1};
+    sys.addParticle(a);
+    sys.addParticle(b);
+    sys.addParticle(c);
+    PlaneWall w;
+    w.name = "floor";
+    sys.addWall(w);
+    sys.initialise();
+    return sys;
+}
+
+// Step both until both pair contacts are closed; returns the steps made.
+long closePyramid(System& ref, System& other)
+{
+    long k = 0;
+    while (k < 1000 || other.neighbours().touching() < 2)
+    {
+        ref.step();
+        other.step();
+        if (++k > 3000) break;
+    }
+    return k;
+}
+
+// Same state within round-off (forces summed in another order: measured 1e-14 relative in
+// test_migration.cpp; bound 1e-10 as there).
+void expectSame(const System& ref, const System& other)
+{
+    for (std::int64_t g = 0; g < 3; ++g)
+    {
+        const long i = ref.indexOf(g), k = other.indexOf(g);
+        ASSERT_GE(k, 0) << "gid " << g;
+        const Particles& P = ref.view();
+        const Particles& Q = other.view();
+        EXPECT_NEAR(P.x[i].x, Q.x[k].x, 1e-10 * 1e-3) << "gid " << g;
+        EXPECT_NEAR(P.x[i].z, Q.x[k].z, 1e-10 * 1e-3) << "gid " << g;
+        EXPECT_NEAR(P.v[i].x, Q.v[k].x, 1e-10 * (std::abs(P.v[i].x) + 1e-3)) << "gid " << g;
+        EXPECT_NEAR(P.omega[i].y, Q.omega[k].y, 1e-10 * (std::abs(P.omega[i].y) + 1)) << "gid " << g;
+    }
+}
+
+} // namespace
+
+TEST(SystemApi, couplingFieldsAreTheParticlesFields)
+{
+    System sys = pyramid();
+    const System::CouplingFields c = sys.coupling();
+    ASSERT_EQ(c.n, 3u);
+    c.fExt[1] = {1e-3, 0, 0};
+    c.qExt[2] = 0.5;
+    c.beta[0] = 1e-4;
+    c.uFluid[0] = {0, 0, 0.1};
+    c.hS[0] = 2e-3;
+    c.TFluid[0] = 350;
+    const Particles& p = sys.view();
+    EXPECT_EQ(p.fExt[1].x, 1e-3);
+    EXPECT_EQ(p.qExt[2], 0.5);
+    EXPECT_EQ(p.beta[0], 1e-4);
+    EXPECT_EQ(p.uFluid[0].z, 0.1);
+    EXPECT_EQ(p.hS[0], 2e-3);
+    EXPECT_EQ(p.TFluid[0], 350);
+}
+
+TEST(SystemApi, takeFluidExchangeReadsAndResets)
+{
+    System sys = pyramid();
+    const System::CouplingFields c = sys.coupling();
+    c.beta[1] = 1e-3;
+    c.uFluid[1] = {0, 0, 0.2};
+    c.hS[1] = 1e-3;
+    c.TFluid[1] = 400;
+    sys.run(10);
+    const Vec3 impulse = sys.view().fluidImpulse[1];
+    const double heat = sys.view().fluidHeat[1];
+    EXPECT_GT(impulse.z, 0);
+    EXPECT_GT(heat, 0);
+    const System::FluidExchange x = sys.takeFluidExchange();
+    ASSERT_EQ(x.impulse.size(), 3u);
+    EXPECT_EQ(x.impulse[1], impulse);
+    EXPECT_EQ(x.heat[1], heat);
+    EXPECT_EQ(sys.view().fluidImpulse[1], Vec3{});
+    EXPECT_EQ(sys.view().fluidHeat[1], 0.0);
+}
+
+TEST(SystemApi, replaceAndRefreshGhosts)
+{
+    System sys = pyramid();
+    ParticleInit g;
+    g.gid = 100;
+    g.radius = 1e-3;
+    g.x = {5e-3, 0, 1e-3};
+    sys.replaceGhosts({g, g});
+    EXPECT_EQ(sys.view().nOwned, 3u);
+    EXPECT_EQ(sys.view().nGhost(), 2u);
+    g.gid = 101;
+    g.x = {0, 5e-3, 1e-3};
+    sys.replaceGhosts({g});
+    ASSERT_EQ(sys.view().nGhost(), 1u);
+    EXPECT_EQ(sys.view().gid[3], 101);
+    System::GhostState s;
+    s.x = {0, 6e-3, 1e-3};
+    s.v = {0, -0.1, 0};
+    s.omega = {1, 2, 3};
+    s.T = 310;
+    sys.refreshGhosts({3}, {s});
+    EXPECT_EQ(sys.view().x[3], s.x);
+    EXPECT_EQ(sys.view().v[3], s.v);
+    EXPECT_EQ(sys.view().omega[3], s.omega);
+    EXPECT_EQ(sys.view().T[3], 310);
+    EXPECT_THROW(sys.refreshGhosts({0}, {s}), InputError);      // an owned particle
+    sys.replaceGhosts({});
+    EXPECT_EQ(sys.view().nGhost(), 0u);
+}
+
+TEST(SystemApi, removeAndInsertOwnedMidContactChangesNothing)
+{
+    System ref = pyramid(), mig = pyramid();
+    const long half = closePyramid(ref, mig);
+    ASSERT_LE(half, 3000) << "the pyramid never closed";
+    const std::vector<ParticleRecord> r = mig.removeOwned({std::size_t(mig.indexOf(0))});
+    ASSERT_EQ(r.size(), 1u);
+    EXPECT_EQ(r[0].init.gid, 0);
+    EXPECT_FALSE(r[0].walls.empty());
+    EXPECT_EQ(mig.view().size(), 2u);
+    mig.insertOwned(r);
+    EXPECT_EQ(mig.view().nOwned, 3u);
+    ref.run(6000 - half);
+    mig.run(6000 - half);
+    expectSame(ref, mig);
+}
+
+TEST(SystemApi, removedAsGhostsThenInsertedOverTheGhost)
+{
+    System ref = pyramid(), mig = pyramid();
+    const long half = closePyramid(ref, mig);
+    ASSERT_LE(half, 3000) << "the pyramid never closed";
+    const std::vector<ParticleRecord> r = mig.removeOwned({std::size_t(mig.indexOf(1))}, true);
+    EXPECT_EQ(mig.view().nOwned, 2u);
+    EXPECT_EQ(mig.view().size(), 3u);
+    EXPECT_EQ(mig.view().gid[2], 1);       // the leaving particle is now a ghost
+    mig.insertOwned(r);                     // ... and replaced by the owned particle
+    EXPECT_EQ(mig.view().nOwned, 3u);
+    EXPECT_EQ(mig.view().size(), 3u);
+    ref.run(6000 - half);
+    mig.run(6000 - half);
+    expectSame(ref, mig);
+    EXPECT_THROW(mig.removeOwned({7}), InputError);
+}
