@@ -61,7 +61,14 @@ double diFeliceChi(double Re)
     return 3.7 - 0.65 * std::exp(-0.5 * x * x);
 }
 
-double BrownLawler(const DragInput& in, const DragCoeffs& c)
+const std::vector<CoefficientField<BrownLawlerCoeffs>>& BrownLawlerCoeffs::fields()
+{
+    static const std::vector<CoefficientField<BrownLawlerCoeffs>> f{
+        {"chi", &BrownLawlerCoeffs::chi, "-"}};
+    return f;
+}
+
+double BrownLawler(const DragInput& in, const BrownLawlerCoeffs& c)
 {
     check("BrownLawler", in);
     requireNonNegative("BrownLawler", "chi", c.chi);
@@ -70,7 +77,7 @@ double BrownLawler(const DragInput& in, const DragCoeffs& c)
          * brownLawlerCDRe(Re);
 }
 
-double DiFelice(const DragInput& in, const DragCoeffs&)
+double DiFelice(const DragInput& in)
 {
     check("DiFelice", in);
     const double Re = in.eps * in.d * in.slip / in.nuF;
@@ -80,7 +87,7 @@ double DiFelice(const DragInput& in, const DragCoeffs&)
     return pi / 8.0 * in.rhoF * in.d * in.nuF * std::pow(in.eps, 1.0 - diFeliceChi(Re)) * CDRe;
 }
 
-double WenYu(const DragInput& in, const DragCoeffs&)
+double WenYu(const DragInput& in)
 {
     check("WenYu", in);
     const double Re = in.eps * in.d * in.slip / in.nuF;
@@ -88,12 +95,12 @@ double WenYu(const DragInput& in, const DragCoeffs&)
     return pi / 8.0 * in.rhoF * in.d * in.nuF * std::pow(in.eps, 1.0 - 3.65) * CDRe;
 }
 
-double Gidaspow(const DragInput& in, const DragCoeffs& c)
+double Gidaspow(const DragInput& in)
 {
     check("Gidaspow", in);
     if (in.eps >= 0.8)
     {
-        return WenYu(in, c);
+        return WenYu(in);
     }
     const double muF = in.rhoF * in.nuF;
     const double solid = 1.0 - in.eps;
@@ -102,11 +109,35 @@ double Gidaspow(const DragInput& in, const DragCoeffs& c)
     return betaVolume * (pi / 6.0 * in.d * in.d * in.d) / solid;
 }
 
+const Selector<DragFactory>& dragModels()
+{
+    using S = Selector<DragFactory>;
+    static const S models = S::withCoefficients("dragModel", {
+        {"BrownLawler", {[](const CoefficientValues& v) -> DragModel
+            {
+                const BrownLawlerCoeffs c = assign(BrownLawlerCoeffs::fields(), v);
+                return [c](const DragInput& in) { return BrownLawler(in, c); };
+            }, describe(BrownLawlerCoeffs::fields())}},
+        {"DiFelice", {[](const CoefficientValues&) -> DragModel
+            { return [](const DragInput& in) { return DiFelice(in); }; }, {}}},
+        {"WenYu", {[](const CoefficientValues&) -> DragModel
+            { return [](const DragInput& in) { return WenYu(in); }; }, {}}},
+        {"Gidaspow", {[](const CoefficientValues&) -> DragModel
+            { return [](const DragInput& in) { return Gidaspow(in); }; }, {}}}});
+    return models;
+}
+
+double DiFelice(const DragInput& in, const DragCoeffs&) { return DiFelice(in); }
+double WenYu(const DragInput& in, const DragCoeffs&) { return WenYu(in); }
+double Gidaspow(const DragInput& in, const DragCoeffs&) { return Gidaspow(in); }
+
 const Selector<DragLaw>& dragLaws()
 {
     static const Selector<DragLaw> laws(
-        "dragModel", {{"BrownLawler", &BrownLawler}, {"DiFelice", &DiFelice}, {"WenYu", &WenYu},
-                      {"Gidaspow", &Gidaspow}});
+        "dragModel", {{"BrownLawler", &BrownLawler},
+                      {"DiFelice", static_cast<DragLaw>(&DiFelice)},
+                      {"WenYu", static_cast<DragLaw>(&WenYu)},
+                      {"Gidaspow", static_cast<DragLaw>(&Gidaspow)}});
     return laws;
 }
 

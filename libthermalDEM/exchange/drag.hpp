@@ -27,6 +27,10 @@
 
 #include "common/selector.hpp"
 
+#include <functional>
+#include <string>
+#include <vector>
+
 namespace thermalDEM {
 namespace exchange {
 
@@ -40,12 +44,16 @@ struct DragInput
     double nuF;     // fluid kinematic viscosity [m2/s], > 0
 };
 
-// Coefficients of the drag laws. chi is used by BrownLawler only (DiFelice computes its own
-// exponent, WenYu has the fixed 3.65).
-struct DragCoeffs
+// Coefficients of the BrownLawler law, the only drag law with a coefficient.
+struct BrownLawlerCoeffs
 {
     double chi = 4.75;  // voidage exponent of the seed's eq. 7 [-]
+    static const std::vector<CoefficientField<BrownLawlerCoeffs>>& fields();
 };
+
+// Old name, the coefficients handed to every law through DragLaw (only BrownLawler reads
+// them); kept while the solver uses dragLaws(). New code: dragModels().
+using DragCoeffs = BrownLawlerCoeffs;
 
 // Re_p = eps d |u_f - u_p| / nu_f [-] (seed eq. 8). Throws InputError on bad input.
 double particleReynolds(const DragInput& in);
@@ -74,19 +82,19 @@ double diFeliceChi(double Re);
 //     F = C_D/8 pi rho_f d^2 eps^2 |u_f - u_p| (u_f - u_p) eps^-chi
 //     beta = pi/8 rho_f d nu_f eps^(1 - chi) (C_D Re_p)                            [kg/s]
 // Valid: Re_p < 2e5 (C_D); chi = 4.75 is the seed's value (after Al-Arkawazi et al. 2018).
-double BrownLawler(const DragInput& in, const DragCoeffs& c = DragCoeffs());
+double BrownLawler(const DragInput& in, const BrownLawlerCoeffs& c = BrownLawlerCoeffs());
 
 // Di Felice (1994), Int. J. Multiphase Flow 20(1):153-159: Dallavalle C_D and variable
 // exponent chi(Re_p) above, same form as BrownLawler:
 //     beta = pi/8 rho_f d^2 eps^(2 - chi) C_D |u_f - u_p|                          [kg/s]
-// Valid: 1e-2 < Re_p < 1e4, 0.4 < eps <= 1 (the data Di Felice fitted). c is not used.
-double DiFelice(const DragInput& in, const DragCoeffs& c = DragCoeffs());
+// Valid: 1e-2 < Re_p < 1e4, 0.4 < eps <= 1 (the data Di Felice fitted). No coefficients.
+double DiFelice(const DragInput& in);
 
 // Wen & Yu (1966), Chem. Eng. Prog. Symp. Ser. 62:100-111, per particle (Gidaspow's beta
 // per unit volume times V_p/(1 - eps)):
 //     beta = pi/8 rho_f d^2 eps^(2 - 3.65) C_D |u_f - u_p|,  C_D Schiller-Naumann   [kg/s]
-// Valid: dilute to moderately dense beds, eps > 0.8 by Gidaspow's usage. c is not used.
-double WenYu(const DragInput& in, const DragCoeffs& c = DragCoeffs());
+// Valid: dilute to moderately dense beds, eps > 0.8 by Gidaspow's usage. No coefficients.
+double WenYu(const DragInput& in);
 
 // The seed's law, the default of the "dragModel" keyword.
 constexpr const char* defaultDragModel = "BrownLawler";
@@ -99,16 +107,26 @@ constexpr const char* defaultDragModel = "BrownLawler";
 // With the fluid carrying eps grad p (model A) a fixed bed then has Ergun's (1952) pressure
 // drop exactly: -dp/dx = beta_V u/eps = 150 (1-eps)^2 mu U/(eps^3 d^2) + 1.75 (1-eps) rho U^2
 // /(eps^3 d), U = eps u superficial. Valid: packed and dense beds, eps < 0.8 (Ergun's data
-// 0.4-0.65). The step at eps = 0.8 is Gidaspow's; c is not used.
-double Gidaspow(const DragInput& in, const DragCoeffs& c = DragCoeffs());
+// 0.4-0.65). The step at eps = 0.8 is Gidaspow's. No coefficients.
+double Gidaspow(const DragInput& in);
 
-// A drag law, as selected by name.
+// A drag law with its coefficients bound: beta of one particle [kg/s].
+using DragModel = std::function<double(const DragInput&)>;
+using DragFactory = DragModel (*)(const CoefficientValues&);
+
+// The drag models by name (keyword "dragModel"): BrownLawler, DiFelice, Gidaspow, WenYu, each
+// with the description of its coefficients (read "<Model>Coeffs" by them):
+//   const auto& s = dragModels();
+//   DragModel beta = s.select(name)(s.read(name, {{"chi", 4.5}}));
+const Selector<DragFactory>& dragModels();
+
+// Old entry points, kept while the solver uses them: the laws behind one signature with the
+// shared DragCoeffs (read by BrownLawler only), and their selector.
 using DragLaw = double (*)(const DragInput&, const DragCoeffs&);
-
-// The drag laws by name (keyword "dragModel"): BrownLawler, DiFelice, Gidaspow, WenYu.
+double DiFelice(const DragInput& in, const DragCoeffs&);
+double WenYu(const DragInput& in, const DragCoeffs&);
+double Gidaspow(const DragInput& in, const DragCoeffs&);
 const Selector<DragLaw>& dragLaws();
-
-// Shorthand: dragLaws().select(name); throws InputError listing valid names if unknown.
 DragLaw selectDrag(const std::string& name);
 
 } // namespace exchange

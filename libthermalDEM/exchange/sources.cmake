@@ -7,5 +7,6 @@ list(APPEND THERMALDEM_SOURCES
     exchange/equilibrium.cpp
     exchange/sphereGeometry.cpp
     exchange/revVoidFraction.cpp
+    exchange/particleVoidFraction.cpp
     exchange/cellVoidFraction.cpp
 )

@@ -124,8 +124,8 @@ TEST(BrownLawler, terminalVelocityByIntegration)
 TEST(DragSelection, byNameAndUnknownName)
 {
     EXPECT_EQ(selectDrag("BrownLawler"), &BrownLawler);
-    EXPECT_EQ(selectDrag("DiFelice"), &DiFelice);
-    EXPECT_EQ(selectDrag("WenYu"), &WenYu);
+    EXPECT_EQ(selectDrag("DiFelice"), static_cast<DragLaw>(&DiFelice));
+    EXPECT_EQ(selectDrag("WenYu"), static_cast<DragLaw>(&WenYu));
     EXPECT_EQ(selectDrag(defaultDragModel), &BrownLawler);  // the seed's law by default
     try
     {
@@ -198,4 +198,28 @@ TEST(Gidaspow, diluteBranchIsWenYu)
     {
         EXPECT_EQ(Gidaspow({d, eps, 0.05, rhoF, nuF}), WenYu({d, eps, 0.05, rhoF, nuF}));
     }
+}
+
+// The registry binds each model's own coefficients; the bound model is the law itself.
+TEST(DragSelection, modelsBindTheirOwnCoefficients)
+{
+    const DragInput in{2e-3, 0.6, 0.05, 1000.0, 1e-6};
+    const auto& s = dragModels();
+    EXPECT_EQ(s.names(), dragLaws().names());
+    ASSERT_EQ(s.coefficients("BrownLawler").size(), 1u);
+    EXPECT_EQ(s.coefficients("BrownLawler")[0].name, "chi");
+    EXPECT_EQ(s.coefficients("BrownLawler")[0].defaultValue, 4.75);
+    EXPECT_TRUE(s.coefficients("DiFelice").empty());
+    const DragModel byDefault = s.select("BrownLawler")(s.read("BrownLawler", {}));
+    EXPECT_EQ(byDefault(in), BrownLawler(in));
+    const DragModel chi4 = s.select("BrownLawler")(s.read("BrownLawler", {{"chi", 4.0}}));
+    EXPECT_EQ(chi4(in), BrownLawler(in, {4.0}));
+    EXPECT_NE(chi4(in), byDefault(in));
+    for (const char* name : {"DiFelice", "WenYu", "Gidaspow"})
+    {
+        const DragModel m = s.select(name)(s.read(name, {}));
+        EXPECT_EQ(m(in), dragLaws().select(name)(in, DragCoeffs())) << name;
+        EXPECT_THROW(s.read(name, {{"chi", 4.0}}), InputError) << name;  // not its coefficient
+    }
+    EXPECT_THROW(s.select("brownLawler"), InputError);
 }

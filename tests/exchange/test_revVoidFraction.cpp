@@ -1,6 +1,7 @@
 // REV void fraction: sphere geometry, one particle, a simple cubic lattice, a wall-cut
 // particle, random packs against Monte Carlo, the cell list against brute force, bad input.
 #include "exchange/revVoidFraction.hpp"
+#include "exchange/particleVoidFraction.hpp"
 
 #include "common/error.hpp"
 
@@ -331,4 +332,16 @@ TEST(REVVoidFraction, badInput)
     EXPECT_THROW(revVoidFraction({x, std::vector<double>{0.5e-3}}, {3e-3}), InputError);
     EXPECT_THROW(revVoidFraction({x, std::vector<double>{0.5e-3, 0.5e-3}}, {3e-3},
                                  {{{0, 0, 0}, {0, 0, 0}}}), InputError);  // zero wall normal
+}
+
+TEST(REVVoidFraction, selectedByNameWithARequiredRadius)
+{
+    const auto& s = particleVoidFractions();
+    EXPECT_EQ(s.names(), "(REV cell)");
+    EXPECT_EQ(s.select("cell"), ParticleVoidFraction::cell);
+    EXPECT_EQ(s.select("REV"), ParticleVoidFraction::REV);
+    EXPECT_THROW(s.read("REV", {}), InputError);                // radius has no default
+    const REVCoeffs c = assign(REVCoeffs::fields(), s.read("REV", {{"radius", 3e-3}}));
+    EXPECT_EQ(c.radius, 3e-3);
+    EXPECT_THROW(s.select("rev"), InputError);
 }
