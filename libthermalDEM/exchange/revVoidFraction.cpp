@@ -104,7 +104,7 @@ double distance(const Vec3& a, const Vec3& b)
 } // namespace
 
 std::vector<double> revVoidFraction(const SphereSet& p, const REVSettings& rev,
-                                    const std::vector<WallPlane>& walls)
+                                    const std::vector<HalfSpace>& walls)
 {
     const char* where = "revVoidFraction";
     requirePositive(where, "REVradius", rev.radius);

@@ -35,7 +35,7 @@ struct REVSettings
 
 // Void fraction around each particle, in the order given [-].
 std::vector<double> revVoidFraction(const SphereSet& particles, const REVSettings& rev,
-                                    const std::vector<WallPlane>& walls = {});
+                                    const std::vector<HalfSpace>& walls = {});
 
 } // namespace exchange
 } // namespace thermalDEM

@@ -14,12 +14,12 @@ namespace {
 constexpr double pi = 3.14159265358979323846;
 
 // Distance from x to the wall, positive on the fluid side, and the unit normal.
-double signedDistance(const Vec3& x, const WallPlane& w, Vec3& n)
+double signedDistance(const Vec3& x, const HalfSpace& w, Vec3& n)
 {
     const double len = std::sqrt(dot(w.normal, w.normal));
     if (!(len > 0.0) || !std::isfinite(len))
     {
-        throw InputError("WallPlane", "normal", "(" + str(w.normal[0]) + " " + str(w.normal[1])
+        throw InputError("HalfSpace", "normal", "(" + str(w.normal[0]) + " " + str(w.normal[1])
                          + " " + str(w.normal[2]) + ")", "a non-zero finite vector");
     }
     n = {w.normal[0] / len, w.normal[1] / len, w.normal[2] / len};
@@ -234,13 +234,13 @@ double sphereSphereIntersectionVolume(double R, double r, double c)
                          - 3.0 * R * R) / (12.0 * c);
 }
 
-double clippedSphereVolume(const Vec3& x, double R, const std::vector<WallPlane>& walls)
+double clippedSphereVolume(const Vec3& x, double R, const std::vector<HalfSpace>& walls)
 {
     requirePositive("clippedSphereVolume", "radius", R);
     double V = ballVolume(R);
     std::vector<double> h;
     std::vector<Vec3> n;
-    for (const WallPlane& w : walls)
+    for (const HalfSpace& w : walls)
     {
         Vec3 nw;
         const double d = signedDistance(x, w, nw);

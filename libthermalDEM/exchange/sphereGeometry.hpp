@@ -13,9 +13,10 @@ namespace exchange {
 // solver says Vec3.
 using Vector = Vec3;
 
-// A plane wall: the fluid is on the side the normal points to, {x : normal . (x - point) >= 0}.
-// normal need not be of unit length (it is normalised), but must not be zero.
-struct WallPlane
+// The fluid side of a wall plane, {x : normal . (x - point) >= 0}, as the void fraction clips
+// with it (geometry only; the DEM's wall with material and temperature is dem/walls.hpp's
+// PlaneWall). normal need not be of unit length (it is normalised), but must not be zero.
+struct HalfSpace
 {
     Vec3 point;
     Vec3 normal;
@@ -55,7 +56,7 @@ double sphereSphereIntersectionVolume(double R, double r, double c);
 //    each an exact disc-polygon intersection area, integrated.
 // Integrals by adaptive Simpson to 1e-10 of the ball's volume. Centres beyond a wall are allowed
 // (the result may then be 0).
-double clippedSphereVolume(const Vec3& x, double R, const std::vector<WallPlane>& walls);
+double clippedSphereVolume(const Vec3& x, double R, const std::vector<HalfSpace>& walls);
 
 } // namespace exchange
 } // namespace thermalDEM

@@ -67,7 +67,7 @@ TEST(SphereGeometry, twoWallsOffCentreAgainstMonteCarlo)
 {
     // walls x = -0.4 and y = -0.6 (fluid at larger x, y) cut a unit ball; their caps overlap.
     const Vec3 o{0.0, 0.0, 0.0};
-    const std::vector<WallPlane> walls{{{-0.4, 0, 0}, {1, 0, 0}}, {{0, -0.6, 0}, {0, 1, 0}}};
+    const std::vector<HalfSpace> walls{{{-0.4, 0, 0}, {1, 0, 0}}, {{0, -0.6, 0}, {0, 1, 0}}};
     std::mt19937_64 gen(7);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     const int n = 2000000;
@@ -95,7 +95,7 @@ TEST(SphereGeometry, threeAndFourWalls)
     // the seed's slab near its bottom corner, scaled to a unit REV: front and back walls
     // 1/3 apart (1.5 mm slab, REV 4.5 mm), a side wall at 0.25 and the bottom at 0.2 from the
     // centre. Against Monte Carlo (2e6 points, 4 standard errors).
-    const std::vector<WallPlane> walls{{{0, -1.0 / 6, 0}, {0, 1, 0}}, {{0, 1.0 / 6, 0}, {0, -1, 0}},
+    const std::vector<HalfSpace> walls{{{0, -1.0 / 6, 0}, {0, 1, 0}}, {{0, 1.0 / 6, 0}, {0, -1, 0}},
                                        {{-0.25, 0, 0}, {1, 0, 0}}, {{0, 0, -0.2}, {0, 0, 1}}};
     std::mt19937_64 gen(17);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -150,7 +150,7 @@ TEST(REVVoidFraction, particleCutByWall)
 {
     const double r = 0.75e-3, R = 3e-3;
     const std::vector<double> rad{r};
-    const std::vector<WallPlane> wall{{{0, 0, 0}, {0, 0, 1}}};
+    const std::vector<HalfSpace> wall{{{0, 0, 0}, {0, 0, 1}}};
     // resting on the wall (centre at z = r): REV loses a cap of height R - r, particle whole
     {
         const std::vector<Vec3> x{{0, 0, r}};
@@ -199,7 +199,7 @@ void randomPack(double L, double rMin, double rMax, std::size_t nTarget, unsigne
 // Monte Carlo porosity of the REV of particle i on the fluid side of the walls, with its
 // standard error.
 void monteCarlo(const std::vector<Vec3>& x, const std::vector<double>& r, std::size_t i,
-                double R, const std::vector<WallPlane>& walls, int n, unsigned seed, double& eps,
+                double R, const std::vector<HalfSpace>& walls, int n, unsigned seed, double& eps,
                 double& se)
 {
     std::vector<std::size_t> near;
@@ -213,7 +213,7 @@ void monteCarlo(const std::vector<Vec3>& x, const std::vector<double>& r, std::s
         const Vec3 p{x[i][0] + u(gen), x[i][1] + u(gen), x[i][2] + u(gen)};
         if (dist(p, x[i]) > R) continue;
         bool fluid = true;
-        for (const WallPlane& w : walls)
+        for (const HalfSpace& w : walls)
         {
             fluid = fluid && w.normal[0] * (p[0] - w.point[0]) + w.normal[1] * (p[1] - w.point[1])
                            + w.normal[2] * (p[2] - w.point[2]) >= 0.0;
@@ -244,8 +244,8 @@ TEST(REVVoidFraction, randomPacksAgainstMonteCarlo)
     std::vector<double> r;
     randomPack(L, 0.5e-3, 0.9e-3, 1400, 11, x, r);
     ASSERT_GT(x.size(), 800u);
-    const std::vector<WallPlane> walls{{{0, 0, 0}, {1, 0, 0}}, {{0, 0, 0}, {0, 0, 1}}};
-    const std::vector<WallPlane> box{{{0, 0, 0}, {1, 0, 0}}, {{0, 0, 0}, {0, 1, 0}},
+    const std::vector<HalfSpace> walls{{{0, 0, 0}, {1, 0, 0}}, {{0, 0, 0}, {0, 0, 1}}};
+    const std::vector<HalfSpace> box{{{0, 0, 0}, {1, 0, 0}}, {{0, 0, 0}, {0, 1, 0}},
                                      {{0, 0, 0}, {0, 0, 1}}};
     const auto epsFree = revVoidFraction({x, r}, {R});
     const auto epsWall = revVoidFraction({x, r}, {R}, walls);
