@@ -140,8 +140,9 @@ void PairContacts::kernel(Particles& p, NeighbourList& nl, const PairTable& tabl
     const double* muRoll = pf.muRoll.data();
     const double* rollDamping = pf.rollDamping.data();
     const double* lambda = pf.lambda.data();
-    const PairKernel& only = table.pair(0u);     // the one pair type when Uniform
-    const KernelCoefficients& k0 = only.k;
+    // the one pair type when Uniform, copied: the loop's stores cannot alias these
+    const KernelCoefficients k0 = table.pair(0u).k;
+    const double lambda0 = table.pair(0u).lambda;
     const bool conduct = pass.conduction;
 
 #pragma omp simd
@@ -155,7 +156,7 @@ void PairContacts::kernel(Particles& p, NeighbourList& nl, const PairTable& tabl
                                     Uniform ? k0.tanRatio : tanRatio[q], Uniform ? k0.mu : mu[q],
                                     Uniform ? k0.muRoll : muRoll[q],
                                     Uniform ? k0.rollDamping : rollDamping[q]};
-        const double lambdaPair = Uniform ? only.lambda : lambda[q];
+        const double lambdaPair = Uniform ? lambda0 : lambda[q];
         const Vec3 d{x[3 * i + 0] - x[3 * k + 0], x[3 * i + 1] - x[3 * k + 1], x[3 * i + 2] - x[3 * k + 2]};
         const double ri = rad[i], rk = rad[k], R = ri + rk;
         const double dist = std::sqrt(norm2(d));

@@ -1,4 +1,5 @@
-// The DEM system: particles, materials, walls, settings, and step().
+// The DEM system: the orchestrator of a step over its components (pair and wall contacts,
+// integrator, stability advisor, energy ledger, particle transfer, contact history).
 //
 // Typical use (see tests/dem for complete examples):
 //
@@ -8,12 +9,12 @@
 //   sys.addParticle({...});  sys.addWall(PlaneWall{...});
 //   sys.initialise();          // validates, logs the stability report, refuses unstable dt
 //   for (...) {
-//       auto& p = sys.particles();          // set p.beta, p.uFluid, p.hS, p.TFluid, p.fExt ...
+//       auto c = sys.coupling();            // set c.beta[i], c.uFluid[i], c.hS[i], c.fExt[i] ...
 //       sys.step();                         // one DEM step of s.dt
 //   }
-//   // read p.fluidImpulse[i], p.fluidHeat[i]; then sys.resetExchange()
+//   auto x = sys.takeFluidExchange();       // x.impulse[i], x.heat[i]; zeroed in the system
 //
-// One step (velocity Verlet, forces from the half-step velocity):
+// One step (velocity Verlet, forces from the half-step velocity; dem/integrator.hpp):
 //   v += dt/2 (f/m + g) and drag exactly; omega += dt/2 torque/I;  x += dt v;
 //   rebuild the neighbour list if needed; f, torque, Q = contacts + fExt, qExt;
 //   v += dt/2 (...) as above;  omega likewise;  T advanced by the selected integrator.
