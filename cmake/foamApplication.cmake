@@ -2,7 +2,8 @@
 # Make/options, as wmake would, against the OpenFOAM found by bin/foamBootstrap.
 #
 # Make/options is the source of truth, in OpenFOAM's own form (EXE_INC, EXE_LIBS);
-# $(LIB_SRC) is OpenFOAM's src/ and $(THERMALDEM_SRC) is this project's libthermalDEM/.
+# $(LIB_SRC) is OpenFOAM's src/ and $(THERMALDEM_INCLUDE) holds this project's headers as
+# "thermalDEM/<folder>/<file>.hpp" (build/include, see thermalDEMInstall.cmake).
 # The compile flags are wmake's linux64Gcc Opt rules for a double-precision, 32-bit-label
 # build (WM_DP, WM_LABEL_SIZE=32), which is how Debian's libopenfoam is built.
 
@@ -43,7 +44,7 @@ function(_foam_read_make_var file var out)
     string(REGEX MATCH "(^|\n)[ \t]*${var}[ \t]*=[^\n]*" _line "${_text}")
     string(REGEX REPLACE "^\n?[ \t]*${var}[ \t]*=" "" _line "${_line}")
     string(REPLACE "$(LIB_SRC)" "${FOAM_SRC}" _line "${_line}")
-    string(REPLACE "$(THERMALDEM_SRC)" "${PROJECT_SOURCE_DIR}/libthermalDEM" _line "${_line}")
+    string(REPLACE "$(THERMALDEM_INCLUDE)" "${PROJECT_BINARY_DIR}/include" _line "${_line}")
     string(REPLACE "$(FOAM_LIBBIN)" "${FOAM_LIBBIN}" _line "${_line}")
     separate_arguments(_list UNIX_COMMAND "${_line}")
     set(${out} "${_list}" PARENT_SCOPE)

@@ -1,8 +1,7 @@
 # Include layout and install rules of libthermalDEM, the solver and the tools.
 #
-# Includes: build/include/thermalDEM is a link to libthermalDEM/, so both
-# "thermalDEM/dem/system.hpp" and the present "dem/system.hpp" resolve in the build tree; the
-# install tree mirrors it with the headers under <prefix>/include/thermalDEM.
+# Includes carry the project prefix, "thermalDEM/dem/system.hpp": build/include/thermalDEM is a
+# link to libthermalDEM/, and the install tree has the headers under <prefix>/include/thermalDEM.
 #
 # Components: "library" (libthermalDEM, headers, CMake package) and "applications" (the solver
 # and bin/ tools: to $FOAM_USER_APPBIN when it is set at configure time, else <prefix>/bin).
@@ -15,8 +14,7 @@ file(CREATE_LINK "${PROJECT_SOURCE_DIR}/libthermalDEM" "${THERMALDEM_BUILD_INCLU
      SYMBOLIC)
 target_include_directories(thermalDEM PUBLIC
     $<BUILD_INTERFACE:${THERMALDEM_BUILD_INCLUDE}>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/thermalDEM>)
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 set(THERMALDEM_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/thermalDEM")
 install(TARGETS thermalDEM EXPORT thermalDEMTargets

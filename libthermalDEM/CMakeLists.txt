@@ -5,6 +5,6 @@ include(dem/sources.cmake)
 include(exchange/sources.cmake)
 
 add_library(thermalDEM STATIC ${THERMALDEM_SOURCES})
-# Build tree only: the install tree's include folders are set by cmake/thermalDEMInstall.cmake.
-target_include_directories(thermalDEM PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+# Include folders (build and install tree, "thermalDEM/<folder>/<file>.hpp"): see
+# cmake/thermalDEMInstall.cmake.
 target_compile_options(thermalDEM PRIVATE -Wall -Wextra ${THERMALDEM_ARCH_FLAGS})

@@ -3,7 +3,7 @@
 // number of steps. Only the steps are timed, for both codes (LIGGGHTS: its "Loop time" line).
 //
 //   settledBed [--steps N] [--particles N] [--data DIR] [--no-liggghts] [--no-sort]
-#include "dem/system.hpp"
+#include "thermalDEM/dem/system.hpp"
 
 #include <sys/resource.h>
 #include <sys/wait.h>

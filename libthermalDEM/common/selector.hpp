@@ -7,8 +7,8 @@
 // run-time selection prints its sortedToc(), and so does an unknown coefficient name.
 #pragma once
 
-#include "common/coefficients.hpp"
-#include "common/error.hpp"
+#include "thermalDEM/common/coefficients.hpp"
+#include "thermalDEM/common/error.hpp"
 
 #include <map>
 #include <string>

@@ -1,5 +1,5 @@
 // The library's version, reported in the solver's banner.
-#include "common/version.hpp"
+#include "thermalDEM/common/version.hpp"
 
 namespace thermalDEM {
 

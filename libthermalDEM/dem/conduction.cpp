@@ -1,4 +1,4 @@
-#include "dem/conduction.hpp"
+#include "thermalDEM/dem/conduction.hpp"
 
 #include <cmath>
 

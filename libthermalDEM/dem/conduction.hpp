@@ -16,7 +16,7 @@
 //                under-predicts the conductance.
 #pragma once
 
-#include "common/selector.hpp"
+#include "thermalDEM/common/selector.hpp"
 
 #include <string>
 

@@ -1,4 +1,4 @@
-#include "dem/contact.hpp"
+#include "thermalDEM/dem/contact.hpp"
 
 namespace thermalDEM {
 

@@ -14,10 +14,10 @@
 // Units SI. n points from the partner to particle i; forces/torques returned act on i.
 #pragma once
 
-#include "dem/hertz.hpp"
-#include "dem/material.hpp"
-#include "dem/neighbour.hpp"
-#include "common/vec3.hpp"
+#include "thermalDEM/dem/hertz.hpp"
+#include "thermalDEM/dem/material.hpp"
+#include "thermalDEM/dem/neighbour.hpp"
+#include "thermalDEM/common/vec3.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "dem/contactHistory.hpp"
+#include "thermalDEM/dem/contactHistory.hpp"
 
 #include <unordered_map>
 

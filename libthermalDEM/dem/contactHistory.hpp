@@ -3,9 +3,9 @@
 // arrays and any rebuild of the lists.
 #pragma once
 
-#include "dem/neighbour.hpp"
-#include "dem/particles.hpp"
-#include "dem/wallContacts.hpp"
+#include "thermalDEM/dem/neighbour.hpp"
+#include "thermalDEM/dem/particles.hpp"
+#include "thermalDEM/dem/wallContacts.hpp"
 
 #include <cstdint>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "dem/energyLedger.hpp"
+#include "thermalDEM/dem/energyLedger.hpp"
 
 namespace thermalDEM {
 

@@ -3,7 +3,7 @@
 // the elastic energy stored in the contacts.
 #pragma once
 
-#include "dem/particles.hpp"
+#include "thermalDEM/dem/particles.hpp"
 
 namespace thermalDEM {
 

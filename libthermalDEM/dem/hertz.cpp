@@ -1,6 +1,6 @@
-#include "dem/hertz.hpp"
+#include "thermalDEM/dem/hertz.hpp"
 
-#include "common/error.hpp"
+#include "thermalDEM/common/error.hpp"
 
 #include <cmath>
 #include <map>

@@ -1,6 +1,6 @@
-#include "dem/inputValidation.hpp"
+#include "thermalDEM/dem/inputValidation.hpp"
 
-#include "common/error.hpp"
+#include "thermalDEM/common/error.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,9 +4,9 @@
 // particle (by gid), the value and what would be valid.
 #pragma once
 
-#include "dem/neighbour.hpp"
-#include "dem/particles.hpp"
-#include "dem/walls.hpp"
+#include "thermalDEM/dem/neighbour.hpp"
+#include "thermalDEM/dem/particles.hpp"
+#include "thermalDEM/dem/walls.hpp"
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "dem/integrator.hpp"
+#include "thermalDEM/dem/integrator.hpp"
 
 namespace thermalDEM {
 

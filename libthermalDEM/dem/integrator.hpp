@@ -9,9 +9,9 @@
 //   kickHeat:   v, omega as above;  T advanced by the temperature integrator
 #pragma once
 
-#include "common/selector.hpp"
-#include "dem/particles.hpp"
-#include "common/vec3.hpp"
+#include "thermalDEM/common/selector.hpp"
+#include "thermalDEM/dem/particles.hpp"
+#include "thermalDEM/common/vec3.hpp"
 
 namespace thermalDEM {
 

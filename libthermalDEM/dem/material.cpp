@@ -1,9 +1,9 @@
-#include "dem/material.hpp"
+#include "thermalDEM/dem/material.hpp"
 
-#include "dem/conduction.hpp"
-#include "dem/hertz.hpp"
+#include "thermalDEM/dem/conduction.hpp"
+#include "thermalDEM/dem/hertz.hpp"
 
-#include "common/error.hpp"
+#include "thermalDEM/common/error.hpp"
 
 #include <cmath>
 

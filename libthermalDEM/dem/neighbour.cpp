@@ -1,6 +1,6 @@
-#include "dem/neighbour.hpp"
+#include "thermalDEM/dem/neighbour.hpp"
 
-#include "dem/particles.hpp"
+#include "thermalDEM/dem/particles.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,7 @@
 // pair's history over by owner and partner gid, so any reordering in between is harmless.
 #pragma once
 
-#include "common/vec3.hpp"
+#include "thermalDEM/common/vec3.hpp"
 
 #include <cstdint>
 #include <vector>

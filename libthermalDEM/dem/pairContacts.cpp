@@ -1,7 +1,7 @@
-#include "dem/pairContacts.hpp"
+#include "thermalDEM/dem/pairContacts.hpp"
 
-#include "dem/contact.hpp"
-#include "dem/conduction.hpp"
+#include "thermalDEM/dem/contact.hpp"
+#include "thermalDEM/dem/conduction.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-#include "dem/pairTable.hpp"
+#include "thermalDEM/dem/pairTable.hpp"
 
-#include "common/error.hpp"
+#include "thermalDEM/common/error.hpp"
 
 namespace thermalDEM {
 

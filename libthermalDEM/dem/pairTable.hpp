@@ -3,10 +3,10 @@
 // check) and the corrected harmonic conductivity lambda_h x correction (conduction.hpp).
 #pragma once
 
-#include "dem/conduction.hpp"
-#include "dem/contact.hpp"
-#include "dem/material.hpp"
-#include "dem/walls.hpp"
+#include "thermalDEM/dem/conduction.hpp"
+#include "thermalDEM/dem/contact.hpp"
+#include "thermalDEM/dem/material.hpp"
+#include "thermalDEM/dem/walls.hpp"
 
 #include <vector>
 

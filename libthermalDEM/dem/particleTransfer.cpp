@@ -1,4 +1,4 @@
-#include "dem/particleTransfer.hpp"
+#include "thermalDEM/dem/particleTransfer.hpp"
 
 #include <algorithm>
 

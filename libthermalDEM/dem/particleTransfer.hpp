@@ -2,9 +2,9 @@
 // decomposition), putting it back, finding it by gid, and the spatial order of the arrays.
 #pragma once
 
-#include "dem/neighbour.hpp"
-#include "dem/particles.hpp"
-#include "dem/wallContacts.hpp"
+#include "thermalDEM/dem/neighbour.hpp"
+#include "thermalDEM/dem/particles.hpp"
+#include "thermalDEM/dem/wallContacts.hpp"
 
 #include <cstdint>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "dem/particles.hpp"
+#include "thermalDEM/dem/particles.hpp"
 
 #include <algorithm>
 #include <type_traits>

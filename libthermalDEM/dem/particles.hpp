@@ -20,7 +20,7 @@
 // so the fluid can lose exactly what the particles gained.
 #pragma once
 
-#include "common/vec3.hpp"
+#include "thermalDEM/common/vec3.hpp"
 
 #include <cstdint>
 #include <vector>

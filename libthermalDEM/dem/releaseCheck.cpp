@@ -1,6 +1,6 @@
-#include "dem/releaseCheck.hpp"
+#include "thermalDEM/dem/releaseCheck.hpp"
 
-#include "common/error.hpp"
+#include "thermalDEM/common/error.hpp"
 
 namespace thermalDEM {
 

@@ -3,7 +3,7 @@
 // energy, the sign of a time step too large for it; the run counts such contacts.
 #pragma once
 
-#include "dem/particles.hpp"
+#include "thermalDEM/dem/particles.hpp"
 
 #include <string>
 

@@ -2,7 +2,7 @@
 // caller to System. Plain data; System checks them in initialise().
 #pragma once
 
-#include "common/vec3.hpp"
+#include "thermalDEM/common/vec3.hpp"
 
 #include <functional>
 #include <string>

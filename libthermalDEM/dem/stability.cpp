@@ -1,7 +1,7 @@
-#include "dem/stability.hpp"
+#include "thermalDEM/dem/stability.hpp"
 
-#include "common/error.hpp"
-#include "dem/hertz.hpp"
+#include "thermalDEM/common/error.hpp"
+#include "thermalDEM/dem/hertz.hpp"
 
 #include <algorithm>
 #include <cmath>

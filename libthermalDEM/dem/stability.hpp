@@ -12,11 +12,11 @@
 // throws InputError naming the limit, its value and the remedies, unless the caller opted out.
 #pragma once
 
-#include "dem/integrator.hpp"
-#include "dem/material.hpp"
-#include "dem/pairTable.hpp"
-#include "dem/particles.hpp"
-#include "dem/settings.hpp"
+#include "thermalDEM/dem/integrator.hpp"
+#include "thermalDEM/dem/material.hpp"
+#include "thermalDEM/dem/pairTable.hpp"
+#include "thermalDEM/dem/particles.hpp"
+#include "thermalDEM/dem/settings.hpp"
 
 #include <functional>
 #include <string>

@@ -1,8 +1,8 @@
-#include "dem/system.hpp"
+#include "thermalDEM/dem/system.hpp"
 
-#include "dem/inputValidation.hpp"
+#include "thermalDEM/dem/inputValidation.hpp"
 
-#include "common/error.hpp"
+#include "thermalDEM/common/error.hpp"
 
 #include <algorithm>
 #include <iostream>

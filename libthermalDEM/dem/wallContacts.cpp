@@ -1,7 +1,7 @@
-#include "dem/wallContacts.hpp"
+#include "thermalDEM/dem/wallContacts.hpp"
 
-#include "dem/contact.hpp"
-#include "dem/conduction.hpp"
+#include "thermalDEM/dem/contact.hpp"
+#include "thermalDEM/dem/conduction.hpp"
 
 #include <algorithm>
 #include <cmath>

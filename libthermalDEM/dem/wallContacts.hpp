@@ -4,13 +4,13 @@
 // triangles (shared edge or vertex) counts once.
 #pragma once
 
-#include "dem/contactPass.hpp"
-#include "dem/energyLedger.hpp"
-#include "dem/neighbour.hpp"
-#include "dem/pairTable.hpp"
-#include "dem/particles.hpp"
-#include "dem/releaseCheck.hpp"
-#include "dem/walls.hpp"
+#include "thermalDEM/dem/contactPass.hpp"
+#include "thermalDEM/dem/energyLedger.hpp"
+#include "thermalDEM/dem/neighbour.hpp"
+#include "thermalDEM/dem/pairTable.hpp"
+#include "thermalDEM/dem/particles.hpp"
+#include "thermalDEM/dem/releaseCheck.hpp"
+#include "thermalDEM/dem/walls.hpp"
 
 #include <cstdint>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "dem/walls.hpp"
+#include "thermalDEM/dem/walls.hpp"
 
 namespace thermalDEM {
 

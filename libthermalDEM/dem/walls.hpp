@@ -4,7 +4,7 @@
 // fixed temperature (particle-wall conduction H = 2 lambda_h a) or is adiabatic.
 #pragma once
 
-#include "common/vec3.hpp"
+#include "thermalDEM/common/vec3.hpp"
 
 #include <array>
 #include <string>

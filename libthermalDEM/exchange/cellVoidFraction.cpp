@@ -1,7 +1,7 @@
-#include "exchange/cellVoidFraction.hpp"
+#include "thermalDEM/exchange/cellVoidFraction.hpp"
 
-#include "common/error.hpp"
-#include "exchange/inputChecks.hpp"
+#include "thermalDEM/common/error.hpp"
+#include "thermalDEM/exchange/inputChecks.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -19,8 +19,8 @@
 // Outside the mesh (locator -1) a centre-mapped particle gets no pair.
 #pragma once
 
-#include "common/selector.hpp"
-#include "exchange/sphereGeometry.hpp"
+#include "thermalDEM/common/selector.hpp"
+#include "thermalDEM/exchange/sphereGeometry.hpp"
 
 #include <functional>
 #include <vector>

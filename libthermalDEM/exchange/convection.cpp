@@ -1,6 +1,6 @@
-#include "exchange/convection.hpp"
+#include "thermalDEM/exchange/convection.hpp"
 
-#include "exchange/inputChecks.hpp"
+#include "thermalDEM/exchange/inputChecks.hpp"
 
 #include <cmath>
 

@@ -9,7 +9,7 @@
 // Reynolds number of the superficial slip, which is the Re Gunn's correlation is fitted with.
 #pragma once
 
-#include "common/selector.hpp"
+#include "thermalDEM/common/selector.hpp"
 
 namespace thermalDEM {
 namespace exchange {

@@ -1,6 +1,6 @@
-#include "exchange/drag.hpp"
+#include "thermalDEM/exchange/drag.hpp"
 
-#include "exchange/inputChecks.hpp"
+#include "thermalDEM/exchange/inputChecks.hpp"
 
 #include <cmath>
 

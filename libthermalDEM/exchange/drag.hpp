@@ -25,7 +25,7 @@
 // Buoyancy is NOT in beta: add the pressure-gradient force (exchange/particleForces.hpp).
 #pragma once
 
-#include "common/selector.hpp"
+#include "thermalDEM/common/selector.hpp"
 
 #include <functional>
 #include <string>

@@ -1,8 +1,8 @@
-#include "exchange/equilibrium.hpp"
+#include "thermalDEM/exchange/equilibrium.hpp"
 
-#include "common/error.hpp"
-#include "exchange/inputChecks.hpp"
-#include "exchange/particleForces.hpp"
+#include "thermalDEM/common/error.hpp"
+#include "thermalDEM/exchange/inputChecks.hpp"
+#include "thermalDEM/exchange/particleForces.hpp"
 
 #include <cmath>
 

@@ -19,7 +19,7 @@
 // the docs (exchange/README.md) tabulate both.
 #pragma once
 
-#include "exchange/drag.hpp"
+#include "thermalDEM/exchange/drag.hpp"
 
 namespace thermalDEM {
 namespace exchange {

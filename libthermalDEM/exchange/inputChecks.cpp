@@ -1,6 +1,6 @@
-#include "exchange/inputChecks.hpp"
+#include "thermalDEM/exchange/inputChecks.hpp"
 
-#include "common/error.hpp"
+#include "thermalDEM/common/error.hpp"
 
 #include <cmath>
 

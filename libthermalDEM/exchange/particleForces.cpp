@@ -1,6 +1,6 @@
-#include "exchange/particleForces.hpp"
+#include "thermalDEM/exchange/particleForces.hpp"
 
-#include "exchange/inputChecks.hpp"
+#include "thermalDEM/exchange/inputChecks.hpp"
 
 namespace thermalDEM {
 namespace exchange {

@@ -2,7 +2,7 @@
 // optional added (virtual) mass. SI units; vectors as Vec3.
 #pragma once
 
-#include "exchange/sphereGeometry.hpp"
+#include "thermalDEM/exchange/sphereGeometry.hpp"
 
 namespace thermalDEM {
 namespace exchange {

@@ -1,4 +1,4 @@
-#include "exchange/particleVoidFraction.hpp"
+#include "thermalDEM/exchange/particleVoidFraction.hpp"
 
 namespace thermalDEM {
 namespace exchange {

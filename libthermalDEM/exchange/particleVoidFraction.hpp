@@ -3,7 +3,7 @@
 //   REV   the REV sphere around the particle (revVoidFraction.hpp), coefficient radius [m]
 #pragma once
 
-#include "common/selector.hpp"
+#include "thermalDEM/common/selector.hpp"
 
 namespace thermalDEM {
 namespace exchange {

@@ -1,7 +1,7 @@
-#include "exchange/revVoidFraction.hpp"
+#include "thermalDEM/exchange/revVoidFraction.hpp"
 
-#include "common/error.hpp"
-#include "exchange/inputChecks.hpp"
+#include "thermalDEM/common/error.hpp"
+#include "thermalDEM/exchange/inputChecks.hpp"
 
 #include <algorithm>
 #include <array>

@@ -21,7 +21,7 @@
 // Cost: O(N) with a uniform cell list of cell size r_REV + r_max, built per call.
 #pragma once
 
-#include "exchange/sphereGeometry.hpp"
+#include "thermalDEM/exchange/sphereGeometry.hpp"
 
 #include <vector>
 

@@ -1,7 +1,7 @@
 // Exact volumes of spheres cut by spheres and planes, for the void fraction (REV) method.
 #pragma once
 
-#include "common/vec3.hpp"
+#include "thermalDEM/common/vec3.hpp"
 
 #include <cstddef>
 #include <vector>

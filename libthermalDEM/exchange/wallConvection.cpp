@@ -1,6 +1,6 @@
-#include "exchange/wallConvection.hpp"
+#include "thermalDEM/exchange/wallConvection.hpp"
 
-#include "exchange/inputChecks.hpp"
+#include "thermalDEM/exchange/inputChecks.hpp"
 
 #include <cmath>
 

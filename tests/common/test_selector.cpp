@@ -1,5 +1,5 @@
 // Selection by name: an unknown name must list every valid one, sorted.
-#include "common/selector.hpp"
+#include "thermalDEM/common/selector.hpp"
 
 #include <gtest/gtest.h>
 

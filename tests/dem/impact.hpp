@@ -1,8 +1,8 @@
 // Test helper: run one binary impact (sphere-sphere or sphere-plane) and measure it.
 #pragma once
 
-#include "dem/hertz.hpp"
-#include "dem/system.hpp"
+#include "thermalDEM/dem/hertz.hpp"
+#include "thermalDEM/dem/system.hpp"
 
 #include <cmath>
 

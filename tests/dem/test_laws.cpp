@@ -1,8 +1,8 @@
 // Unit tests of the pure contact, conduction and stability laws.
-#include "dem/conduction.hpp"
-#include "dem/hertz.hpp"
-#include "dem/stability.hpp"
-#include "dem/walls.hpp"
+#include "thermalDEM/dem/conduction.hpp"
+#include "thermalDEM/dem/hertz.hpp"
+#include "thermalDEM/dem/stability.hpp"
+#include "thermalDEM/dem/walls.hpp"
 
 #include <gtest/gtest.h>
 

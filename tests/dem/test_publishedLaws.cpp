@@ -5,9 +5,9 @@
 // library's own force, stiffness and damping; Batchelor & O'Brien's (1977) conductance and the
 // scaling laws behind the softened-modulus corrections; the Rayleigh wave speed behind the
 // Rayleigh time step. Sources: docs/references.md.
-#include "dem/conduction.hpp"
-#include "dem/hertz.hpp"
-#include "dem/stability.hpp"
+#include "thermalDEM/dem/conduction.hpp"
+#include "thermalDEM/dem/hertz.hpp"
+#include "thermalDEM/dem/stability.hpp"
 
 #include <gtest/gtest.h>
 

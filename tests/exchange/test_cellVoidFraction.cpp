@@ -1,8 +1,8 @@
 // Particle volume to mesh cells: centre and divided mappings on a plain Cartesian grid
 // (locator callback + cell volumes, as the solver will pass its mesh).
-#include "exchange/cellVoidFraction.hpp"
+#include "thermalDEM/exchange/cellVoidFraction.hpp"
 
-#include "common/error.hpp"
+#include "thermalDEM/common/error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // Convection: Gunn and Ranz-Marshall against the reference table, their Re -> 0 limits, the
 // conductance hS, the wall Nusselt number, and lumped heating of one particle (test-local
 // integrators: the production temperature integrator belongs to the DEM engine).
-#include "exchange/convection.hpp"
-#include "exchange/wallConvection.hpp"
+#include "thermalDEM/exchange/convection.hpp"
+#include "thermalDEM/exchange/wallConvection.hpp"
 
 #include <gtest/gtest.h>
 

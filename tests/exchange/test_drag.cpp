@@ -1,8 +1,8 @@
 // Drag laws: C_D of Brown & Lawler against independently computed values, beta consistency,
 // terminal velocity of the seed's aluminium sphere by integrating its equation of motion,
 // selection by name and bad input.
-#include "exchange/drag.hpp"
-#include "exchange/particleForces.hpp"
+#include "thermalDEM/exchange/drag.hpp"
+#include "thermalDEM/exchange/particleForces.hpp"
 
 #include <gtest/gtest.h>
 

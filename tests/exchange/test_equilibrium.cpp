@@ -1,9 +1,9 @@
 // Homogeneous bed equilibrium of the seed's particles: balance residual, monotonicity, the
 // classic numbers of the reference file (Ar, U_mf, U_t, Richardson-Zaki n), and the table of
 // the docs (printed; exchange/README.md holds the printed values).
-#include "exchange/equilibrium.hpp"
+#include "thermalDEM/exchange/equilibrium.hpp"
 
-#include "common/error.hpp"
+#include "thermalDEM/common/error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // Pressure-gradient force (buoyancy) and the optional added mass.
-#include "exchange/drag.hpp"
-#include "exchange/particleForces.hpp"
+#include "thermalDEM/exchange/drag.hpp"
+#include "thermalDEM/exchange/particleForces.hpp"
 
-#include "common/error.hpp"
+#include "thermalDEM/common/error.hpp"
 
 #include <gtest/gtest.h>
 

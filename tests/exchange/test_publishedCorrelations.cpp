@@ -3,9 +3,9 @@
 // tabulate it, Di Felice's (1994) voidage function, Ergun's (1952) packed-bed pressure drop,
 // the conduction limit Nu = 2 and the reference values of Gunn, Ranz-Marshall and the wall
 // Nusselt number. Sources: docs/references.md.
-#include "exchange/convection.hpp"
-#include "exchange/drag.hpp"
-#include "exchange/wallConvection.hpp"
+#include "thermalDEM/exchange/convection.hpp"
+#include "thermalDEM/exchange/drag.hpp"
+#include "thermalDEM/exchange/wallConvection.hpp"
 
 #include <gtest/gtest.h>
 

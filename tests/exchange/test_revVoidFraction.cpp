@@ -1,9 +1,9 @@
 // REV void fraction: sphere geometry, one particle, a simple cubic lattice, a wall-cut
 // particle, random packs against Monte Carlo, the cell list against brute force, bad input.
-#include "exchange/revVoidFraction.hpp"
-#include "exchange/particleVoidFraction.hpp"
+#include "thermalDEM/exchange/revVoidFraction.hpp"
+#include "thermalDEM/exchange/particleVoidFraction.hpp"
 
-#include "common/error.hpp"
+#include "thermalDEM/common/error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -15,9 +15,9 @@
 //                hook (exponential update)
 #pragma once
 
-#include "dem/hertz.hpp"
-#include "dem/system.hpp"
-#include "exchange/drag.hpp"
+#include "thermalDEM/dem/hertz.hpp"
+#include "thermalDEM/dem/system.hpp"
+#include "thermalDEM/exchange/drag.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -19,7 +19,7 @@ Description
 #include "vectorField.H"
 #include "autoPtr.H"
 
-#include "dem/system.hpp"
+#include "thermalDEM/dem/system.hpp"
 
 #include <vector>
 

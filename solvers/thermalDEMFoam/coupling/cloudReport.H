@@ -14,7 +14,7 @@ Description
 
 #include "volFields.H"
 
-#include "dem/system.hpp"
+#include "thermalDEM/dem/system.hpp"
 
 #include "particleCouplingValues.H"
 #include "phaseClock.H"

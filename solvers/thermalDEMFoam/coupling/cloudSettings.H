@@ -15,10 +15,10 @@ Description
 #include "dictionary.H"
 #include "vector.H"
 
-#include "dem/system.hpp"
-#include "exchange/cellVoidFraction.hpp"
-#include "exchange/convection.hpp"
-#include "exchange/drag.hpp"
+#include "thermalDEM/dem/system.hpp"
+#include "thermalDEM/exchange/cellVoidFraction.hpp"
+#include "thermalDEM/exchange/convection.hpp"
+#include "thermalDEM/exchange/drag.hpp"
 
 namespace Foam
 {

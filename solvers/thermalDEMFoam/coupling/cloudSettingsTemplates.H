@@ -1,5 +1,5 @@
 // selectFrom, included by cloudSettings.H
-#include "common/error.hpp"
+#include "thermalDEM/common/error.hpp"
 #include "error.H"
 
 template<class Value>

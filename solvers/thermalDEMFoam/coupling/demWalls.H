@@ -19,7 +19,7 @@ Description
 
 #include "fvMesh.H"
 
-#include "dem/system.hpp"
+#include "thermalDEM/dem/system.hpp"
 
 namespace Foam
 {

@@ -1,7 +1,7 @@
 #include "fluidParticleExchange.H"
 #include "vectorConversion.H"
 
-#include "exchange/particleForces.hpp"
+#include "thermalDEM/exchange/particleForces.hpp"
 
 #include <cmath>
 

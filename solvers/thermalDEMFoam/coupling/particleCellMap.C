@@ -1,7 +1,7 @@
 #include "particleCellMap.H"
 #include "vectorConversion.H"
 
-#include "exchange/revVoidFraction.hpp"
+#include "thermalDEM/exchange/revVoidFraction.hpp"
 
 Foam::particleCellMap::particleCellMap
 (

@@ -14,7 +14,7 @@ Description
 #include "fvMesh.H"
 #include "meshSearch.H"
 
-#include "dem/particles.hpp"
+#include "thermalDEM/dem/particles.hpp"
 
 #include <string>
 #include <vector>

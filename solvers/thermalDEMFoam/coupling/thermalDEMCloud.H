@@ -60,7 +60,7 @@ Description
 #include "parallel/halo.H"
 #include "parallel/migration.H"
 
-#include "dem/system.hpp"
+#include "thermalDEM/dem/system.hpp"
 
 #include <memory>
 

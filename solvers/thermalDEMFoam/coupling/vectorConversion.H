@@ -8,8 +8,8 @@
 
 #include "vector.H"
 
-#include "dem/vec3.hpp"
-#include "exchange/cellVoidFraction.hpp"
+#include "thermalDEM/common/vec3.hpp"
+#include "thermalDEM/exchange/cellVoidFraction.hpp"
 
 namespace Foam
 {

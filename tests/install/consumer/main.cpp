@@ -1,6 +1,6 @@
-// Uses the installed headers in both include forms and calls one law and one selector.
+// Uses the installed headers (prefixed includes) and calls one law and one selector.
 #include "thermalDEM/dem/hertz.hpp"
-#include "exchange/drag.hpp"
+#include "thermalDEM/exchange/drag.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -5,8 +5,8 @@
 #include "IOdictionary.H"
 #include "../../turbulentPrandtl.H"
 
-#include "common/error.hpp"
-#include "exchange/wallConvection.hpp"
+#include "thermalDEM/common/error.hpp"
+#include "thermalDEM/exchange/wallConvection.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -35,7 +35,7 @@ Description
 #include "fvMesh.H"
 #include "boundBox.H"
 
-#include "dem/system.hpp"
+#include "thermalDEM/dem/system.hpp"
 
 #include "phaseClock.H"
 

@@ -25,8 +25,8 @@ Description
 #include "List.H"
 #include "scalar.H"
 
-#include "dem/particles.hpp"
-#include "dem/system.hpp"
+#include "thermalDEM/dem/particles.hpp"
+#include "thermalDEM/dem/system.hpp"
 
 #include "particleCouplingValues.H"
 
