@@ -88,4 +88,13 @@ void kickHeat(Particles& p, double dt, const Vec3& gravity, TemperatureIntegrato
     }
 }
 
+void holdStep(Particles& p, double dt)
+{
+    for (std::size_t i = 0; i < p.nOwned; ++i)
+    {
+        p.fluidImpulse[i] = (p.beta[i] * dt) * (p.uFluid[i] - p.v[i]);
+        p.T[i] += p.qExt[i] * dt * p.invHeatCapacity[i];
+    }
+}
+
 } // namespace thermalDEM

@@ -35,4 +35,10 @@ bool kickDrift(Particles& p, double dt, const Vec3& gravity, const Vec3* xBuild,
 // Second half kick and the temperature update of the owned particles.
 void kickHeat(Particles& p, double dt, const Vec3& gravity, TemperatureIntegrator integrator);
 
+// A step of dt of the owned particles held in place (a frozen bed): nothing moves; the drag
+// impulse they resist with, fluidImpulse = beta dt (uFluid - v) [N s], and the temperature
+// from the external heat rate only, T += qExt dt / (m c_p) (explicit: qExt is the heat of a
+// conductance already integrated exactly over dt, exchange/particleHeat.hpp).
+void holdStep(Particles& p, double dt);
+
 } // namespace thermalDEM

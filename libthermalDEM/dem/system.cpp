@@ -145,6 +145,26 @@ void System::run(long n)
     for (long k = 0; k < n; ++k) step();
 }
 
+void System::holdStep(double dt)
+{
+    thermalDEM::holdStep(p_, dt);
+}
+
+void System::restoreLastForces(const std::vector<Vec3>& f, const std::vector<Vec3>& torque,
+                               const std::vector<double>& Q)
+{
+    const std::size_t n = p_.nOwned;
+    if (f.size() != n || torque.size() != n || Q.size() != n)
+        throw InputError("restoreLastForces", "size", str(f.size()),
+                         "one f, torque and Q per owned particle (" + str(n) + ")");
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        p_.f[i] = f[i];
+        p_.torque[i] = torque[i];
+        p_.Q[i] = Q[i];
+    }
+}
+
 void System::resetExchange()
 {
     std::fill(p_.fluidImpulse.begin(), p_.fluidImpulse.end(), Vec3{});
@@ -206,9 +226,32 @@ System::FluidExchange System::takeFluidExchange()
 
 void System::replaceGhosts(const std::vector<ParticleInit>& ghosts)
 {
+    // no ghosts before and none now: the lists are those of the particles as they are
+    const bool changed = !ghosts.empty() || p_.nGhost() > 0;
     p_.resize(p_.nOwned);
     for (const ParticleInit& g : ghosts) append(g, true);
-    if (initialised_) rebuildLists();
+    if (initialised_ && changed) rebuildLists();
+}
+
+bool System::restoreGhostHistory(std::int64_t gid, const std::vector<HistoryRecord>& pairs)
+{
+    std::size_t g = p_.nOwned;
+    while (g < p_.size() && p_.gid[g] != gid) ++g;
+    if (g == p_.size()) return false;
+    ParticleRecord r;
+    r.init.gid = gid;
+    r.init.x = p_.x[g];
+    r.init.v = p_.v[g];
+    r.init.omega = p_.omega[g];
+    r.init.radius = p_.radius[g];
+    r.init.T = p_.T[g];
+    r.init.material = p_.material[g];
+    r.ownPairs = pairs;
+    // out of the arrays without a list build, so that the pairs its partners hold for it
+    // are carried over by gid when it is put back
+    p_.remove(g);
+    insertParticle(r, true);
+    return true;
 }
 
 void System::refreshGhosts(const std::vector<std::size_t>& index,

@@ -58,6 +58,10 @@ public:
     // One DEM step of settings().dt; run(n) = n steps.
     void step();
     void run(long n);
+    // A step of dt of a held (frozen) bed: no motion, no contacts; the drag impulse the
+    // owned particles resist with and their heating by qExt (dem/integrator.hpp, holdStep).
+    // time() and steps() do not advance.
+    void holdStep(double dt);
 
     // Access. The mutable particles() is to be removed: callers should use the narrow calls
     // below (coupling(), takeFluidExchange(), replaceGhosts(), refreshGhosts(), removeOwned(),
@@ -119,7 +123,8 @@ public:
     FluidExchange takeFluidExchange();
 
     // Replace all ghosts by these and build the lists once (history of ghost pairs that stay,
-    // same gids, carried over). Replaces P.resize(P.nOwned), P.add(..., true) and the last
+    // same gids, carried over); no build when there were no ghosts and there are none now.
+    // Replaces P.resize(P.nOwned), P.add(..., true) and the last
     // addParticle(.., true) or the extractParticle(P.nOwned) trick of exchangeGhosts.
     void replaceGhosts(const std::vector<ParticleInit>& ghosts);
 
@@ -127,6 +132,15 @@ public:
     // the writes P.x[g], P.v[g], P.omega[g], P.T[g] of refreshGhosts.
     struct GhostState { Vec3 x, v, omega; double T = 0; };
     void refreshGhosts(const std::vector<std::size_t>& index, const std::vector<GhostState>& state);
+
+    // The pairs listed on the ghost of this gid get this history (from its owner, e.g. at a
+    // restart, where each rank restored only the pairs listed on its owned particles): the
+    // ghost is put back with it, the pairs its partners hold for it keep theirs. False if
+    // there is no such ghost.
+    bool restoreGhostHistory(std::int64_t gid, const std::vector<HistoryRecord>& pairs);
+
+    // Touching contacts listed on particle i (partner gid and history).
+    std::vector<HistoryRecord> pairHistory(std::size_t i) const { return nl_.history(i); }
 
     // Take the owned particles at these indices out, with their contact history (records in
     // the order given); the others keep their order. keepAsGhosts: they stay as ghosts (after
@@ -140,6 +154,11 @@ public:
     // once and restore their history. Replaces P.remove(g) + insertParticle(r, false) of
     // migrate; appended in the order given.
     void insertOwned(const std::vector<ParticleRecord>& records);
+
+    // At a restart: the last step's force, torque and heat rate of the owned particles
+    // (velocity Verlet's first half kick uses them), indexed like them.
+    void restoreLastForces(const std::vector<Vec3>& f, const std::vector<Vec3>& torque,
+                           const std::vector<double>& Q);
 
     // Contact history of every touching contact of the owned particles, for restart (and
     // migration): what a run must carry to continue bit for bit (dem/contactHistory.hpp).

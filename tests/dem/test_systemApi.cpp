@@ -179,3 +179,81 @@ TEST(SystemApi, removedAsGhostsThenInsertedOverTheGhost)
     expectSame(ref, mig);
     EXPECT_THROW(mig.removeOwned({7}), InputError);
 }
+
+TEST(SystemApi, noGhostsBeforeAndNoneNowBuildsNothing)
+{
+    System sys = pyramid();
+    const long builds = sys.neighbours().builds;
+    sys.replaceGhosts({});                      // none before, none now: lists unchanged
+    EXPECT_EQ(sys.neighbours().builds, builds);
+    ParticleInit g;
+    g.gid = 100;
+    g.radius = 1e-3;
+    g.x = {5e-3, 0, 1e-3};
+    sys.replaceGhosts({g});
+    EXPECT_EQ(sys.neighbours().builds, builds + 1);
+    sys.replaceGhosts({});                      // the ghost goes: one build
+    EXPECT_EQ(sys.neighbours().builds, builds + 2);
+}
+
+TEST(SystemApi, ghostHistoryRestoredOnTheGhost)
+{
+    // gid 0 as a ghost of a system that owns gids 1 and 2: the pairs listed on it (it has
+    // the smaller gid) get the history its owner (ref) has for them
+    System ref = pyramid(), other = pyramid();
+    const long half = closePyramid(ref, other);
+    ASSERT_LE(half, 3000) << "the pyramid never closed";
+    const std::size_t i0 = std::size_t(ref.indexOf(0));
+    const std::vector<HistoryRecord> h = ref.pairHistory(i0);
+    ASSERT_FALSE(h.empty());
+    const std::vector<ParticleRecord> r = other.removeOwned({std::size_t(other.indexOf(0))});
+    other.replaceGhosts({r[0].init});                       // back as a ghost, no history
+    ASSERT_EQ(other.view().nGhost(), 1u);
+    EXPECT_TRUE(other.pairHistory(std::size_t(other.indexOf(0))).empty());
+    EXPECT_FALSE(other.restoreGhostHistory(42, h));                    // no such ghost
+    ASSERT_TRUE(other.restoreGhostHistory(0, h));
+    const long g = other.indexOf(0);
+    ASSERT_GE(g, long(other.view().nOwned));                          // still a ghost
+    const std::vector<HistoryRecord> back = other.pairHistory(std::size_t(g));
+    ASSERT_EQ(back.size(), h.size());
+    for (std::size_t k = 0; k < h.size(); ++k)
+    {
+        EXPECT_EQ(back[k].partnerGid, h[k].partnerGid);
+        EXPECT_EQ(back[k].state.shear, h[k].state.shear);      // copied, exactly
+        EXPECT_EQ(back[k].state.vn0, h[k].state.vn0);
+    }
+    EXPECT_EQ(other.view().x[g], ref.view().x[i0]);                    // state kept
+}
+
+TEST(SystemApi, holdStepMovesNothingAndHeatsByQExt)
+{
+    System sys = pyramid();
+    const Particles& P = sys.view();
+    const Vec3 x0 = P.x[0];
+    const double T0 = P.T[0], mc = 1 / P.invHeatCapacity[0];
+    const Vec3 v0 = P.v[0];
+    const System::CouplingFields c = sys.coupling();
+    c.beta[0] = 2e-4;
+    c.uFluid[0] = {0, 0, 0.1};
+    c.qExt[0] = 0.3;
+    sys.holdStep(1e-3);
+    EXPECT_EQ(P.x[0], x0);
+    EXPECT_EQ(P.v[0], v0);
+    // T += q dt/(m c): 0.3 W over 1 ms; rounding only
+    EXPECT_NEAR(P.T[0], T0 + 0.3 * 1e-3 / mc, 1e-12 * T0);
+    // J = beta dt (u_f - v)
+    EXPECT_NEAR(P.fluidImpulse[0].z, 2e-4 * 1e-3 * (0.1 - v0.z), 1e-18);
+    EXPECT_NEAR(P.fluidImpulse[0].x, 2e-4 * 1e-3 * (0 - v0.x), 1e-18);
+    EXPECT_EQ(sys.steps(), 0);
+}
+
+TEST(SystemApi, restoreLastForcesOfTheOwnedParticles)
+{
+    System sys = pyramid();
+    const std::vector<Vec3> f = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}}, t = {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}};
+    sys.restoreLastForces(f, t, {0.1, 0.2, 0.3});
+    EXPECT_EQ(sys.view().f[1], f[1]);
+    EXPECT_EQ(sys.view().torque[2], t[2]);
+    EXPECT_EQ(sys.view().Q[0], 0.1);
+    EXPECT_THROW(sys.restoreLastForces(f, t, {0.1}), InputError);
+}
