@@ -1,15 +1,12 @@
 #include "thermalDEM/exchange/convection.hpp"
 
 #include "thermalDEM/exchange/inputChecks.hpp"
+#include "thermalDEM/exchange/particleHeat.hpp"
 
 #include <cmath>
 
 namespace thermalDEM {
 namespace exchange {
-
-namespace {
-constexpr double pi = 3.14159265358979323846;
-}
 
 double Gunn(double Re, double Pr, double eps)
 {
@@ -56,7 +53,7 @@ double particleConductance(NusseltLaw law, const ConvectionInput& in)
     requirePositive("particleConductance", "nuFluid", in.nuF);
     const double Re = in.eps * in.d * in.slip / in.nuF;
     const double h = heatTransferCoefficient(law(Re, in.Pr, in.eps), in.lambdaF, in.d);
-    return h * pi * in.d * in.d;
+    return surfaceConductance(h, in.d);
 }
 
 } // namespace exchange

@@ -21,6 +21,12 @@ Vec3 pressureGradientForce(double d, const Vec3& gradP)
     return {-V * gradP[0], -V * gradP[1], -V * gradP[2]};
 }
 
+Vec3 fullPressureGradient(double rhoF, const Vec3& gradpKinematic, const Vec3& g)
+{
+    requirePositive("fullPressureGradient", "rhoFluid", rhoF);
+    return rhoF * (gradpKinematic + g);
+}
+
 double addedMass(double d, double rhoF, const AddedMass& am)
 {
     requirePositive("addedMass", "diameter", d);

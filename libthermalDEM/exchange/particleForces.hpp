@@ -20,6 +20,13 @@ double sphereVolume(double d);
 // Reference: Anderson & Jackson (1967); Zhou, Kuang, Chu & Yu (2010) J. Fluid Mech. 661:482.
 Vec3 pressureGradientForce(double d, const Vec3& gradP);
 
+// The full pressure gradient [Pa/m] from that of a kinematic pressure without the hydrostatic
+// head, p_k = (p - rho_f g.x)/rho_f [m2/s2] (the solver's p):
+//     grad p = rho_f (grad p_k + g)
+// rho_f [kg/m3] > 0, g [m/s2]. In a fluid at rest grad p_k = 0 and grad p = rho_f g, whose
+// pressureGradientForce() is Archimedes' buoyancy.
+Vec3 fullPressureGradient(double rhoF, const Vec3& gradpKinematic, const Vec3& g);
+
 // Added mass, OFF by default. With it, the particle is accelerated as if it carried a mass
 //     m_a = C_a rho_f V_p                 (C_a = 0.5 for an isolated sphere)           [kg]
 // and feels  F_a = m_a (Du_f/Dt - du_p/dt). Semi-implicit use: move the -m_a du_p/dt part to

@@ -3,6 +3,7 @@ list(APPEND THERMALDEM_SOURCES
     exchange/drag.cpp
     exchange/particleForces.cpp
     exchange/convection.cpp
+    exchange/particleHeat.cpp
     exchange/wallConvection.cpp
     exchange/equilibrium.cpp
     exchange/sphereGeometry.cpp
