@@ -76,6 +76,14 @@ public:
         return out;
     }
 
+    // The valid names, sorted.
+    std::vector<std::string> toc() const
+    {
+        std::vector<std::string> out;
+        for (const auto& kv : table_) out.push_back(kv.first);
+        return out;
+    }
+
     // Sorted list of valid names, "(A B C)" as OpenFOAM prints a wordList.
     std::string names() const
     {

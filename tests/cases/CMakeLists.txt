@@ -33,8 +33,9 @@ thermalDEM_add_case_test(wallHeatTransfer
     COMMAND ${cases}/wallHeatTransfer/run.sh ${work}/wallHeatTransfer)
 
 # bad input: each variant must stop with a message naming what is wrong (badInput.sh)
-foreach(variant misspeltKeyword unknownDragModel badRestitution demStepAboveLimit
-        cfdStepNotMultiple particleOutsideMesh missingWallEntry porosityBelowFloor)
+foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedModelCoeffs
+        unknownParticleVoidFraction badRestitution demStepAboveLimit cfdStepNotMultiple
+        particleOutsideMesh missingWallEntry porosityBelowFloor)
     thermalDEM_add_case_test(badInput.${variant}
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
 endforeach()

@@ -18,6 +18,16 @@ misspeltKeyword)
 unknownDragModel)
     sed -i 's/^dragModel       BrownLawler;/dragModel       brownLawler;/' $props
     expect=("Unknown dragModel brownLawler" "(BrownLawler DiFelice Gidaspow WenYu)" "thermalDEMProperties") ;;
+unknownDragCoefficient)
+    sed -i 's/^dragModel       BrownLawler;/dragModel       BrownLawler;\nBrownLawlerCoeffs { chi 4.75; n 3; }/' $props
+    expect=("Unknown coefficient n in BrownLawlerCoeffs" "Valid BrownLawlerCoeffs coefficients are: (chi)" "thermalDEMProperties") ;;
+unusedModelCoeffs)
+    # coefficients of a model that is not selected would be silently ignored
+    sed -i 's/^dragModel       BrownLawler;/dragModel       BrownLawler;\nDiFeliceCoeffs { chi 3.7; }/' $props
+    expect=("DiFeliceCoeffs is given but dragModel is BrownLawler" "thermalDEMProperties") ;;
+unknownParticleVoidFraction)
+    sed -i 's/^cellVoidFraction centre;/cellVoidFraction centre;\nparticleVoidFraction rev;/' $props
+    expect=("Unknown particleVoidFraction rev" "(REV cell)" "thermalDEMProperties") ;;
 badRestitution)
     sed -i 's/ e 0.9;/ e 1.5;/' $props
     expect=("aluminium" "1.5" "thermalDEMProperties") ;;

@@ -18,7 +18,7 @@ void Foam::cloudIO::writeParticles
     const std::vector<long>& cell
 )
 {
-    const auto& P = sys.particles();
+    const auto& P = sys.view();
     const std::size_t n = P.nOwned;
 
     // Particles in the mesh; one outside it (the run is stopping because of it, and the
@@ -106,13 +106,16 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::cloudIO::readRestartState
 
 void Foam::cloudIO::restore(const restartState& state, thermalDEM::System& sys)
 {
-    auto& P = sys.particles();
-    for (std::size_t i = 0; i < P.nOwned; ++i)
+    const std::size_t n = sys.view().nOwned;
+    std::vector<thermalDEM::Vec3> f(n), torque(n);
+    std::vector<double> Q(n);
+    for (std::size_t i = 0; i < n; ++i)
     {
-        P.f[i] = toVec3(state.f[i]);
-        P.torque[i] = toVec3(state.torque[i]);
-        P.Q[i] = state.Q[i];
+        f[i] = toVec3(state.f[i]);
+        torque[i] = toVec3(state.torque[i]);
+        Q[i] = state.Q[i];
     }
+    sys.restoreLastForces(f, torque, Q);
     const std::size_t k = sys.restoreContactHistory(state.history);
     Info<< "thermalDEM: restored forces, heat rates and " << label(k) << " of "
         << label(state.history.size()) << " contact histories" << nl;

@@ -4,7 +4,7 @@
 
 void Foam::cloudReport::addStep(const thermalDEM::System& sys, scalar dt)
 {
-    const auto& P = sys.particles();
+    const auto& P = sys.view();
     const auto E = sys.energy();
     double conv = 0;
     for (std::size_t i = 0; i < P.nOwned; ++i) conv += std::abs(P.qExt[i]);
@@ -33,7 +33,7 @@ Foam::bedStatistics Foam::cloudReport::statistics
 ) const
 {
     bedStatistics s;
-    const auto& P = sys.particles();
+    const auto& P = sys.view();
     const std::size_t n = P.nOwned;
     s.Tmin = GREAT;
     s.Tmax = -GREAT;
@@ -75,7 +75,7 @@ void Foam::cloudReport::warnRadiation
 )
 {
     if (radiationWarned_) return;
-    const auto& P = sys.particles();
+    const auto& P = sys.view();
     scalar Tmax = T ? gMax(T->primitiveField()) : -GREAT;
     for (std::size_t i = 0; i < P.nOwned; ++i) Tmax = max(Tmax, P.T[i]);
     Tmax = returnReduce(Tmax, maxOp<scalar>());

@@ -92,8 +92,12 @@ thermalDEM::DEMSettings readDEMSettings(const dictionary& d, scalar dt, const ve
     s.skin = r.get<scalar>("skin", 0);
     s.rollingFriction = r.get<bool>("rollingFriction", false);
     s.conduction = r.get<bool>("conduction", true);
-    s.conductionCorrection = r.get<word>("conductionCorrection", "none");
-    s.temperatureIntegrator = r.get<word>("temperatureIntegrator", "exponential");
+    s.conductionCorrection =
+        selectModel(d, "conductionCorrection", thermalDEM::conductionCorrections(), "none").name;
+    s.temperatureIntegrator = selectModel
+    (
+        d, "temperatureIntegrator", thermalDEM::temperatureIntegrators(), "exponential"
+    ).name;
     s.frictionalHeating = r.get<bool>("frictionalHeating", false);
     s.impactHeating = r.get<bool>("impactHeating", false);
     s.maxImpactSpeed = r.get<scalar>("maxImpactSpeed", 0);
@@ -103,10 +107,14 @@ thermalDEM::DEMSettings readDEMSettings(const dictionary& d, scalar dt, const ve
 }
 
 
-// The particles' own void fraction: a name, and the REV's radius
+// The particles' own void fraction: the cells' (cell) or the seed's REV sphere (REV), whose
+// radius [m] has no default
 const thermalDEM::Selector<bool>& particleVoidFractions()
 {
-    static const thermalDEM::Selector<bool> s("particleVoidFraction", {{"REV", true}, {"cell", false}});
+    using S = thermalDEM::Selector<bool>;
+    static const S s = S::withCoefficients("particleVoidFraction", {
+        {"REV", {true, {{"radius", thermalDEM::requiredCoefficient, "m"}}}},
+        {"cell", {false, {}}}});
     return s;
 }
 
@@ -136,28 +144,14 @@ Foam::cloudSettings Foam::readCloudSettings(const dictionary& d, const vector& g
         r.add("particles.frozen", s.frozen, pd.found("frozen"));
     }
 
-    s.exchange.drag = selectFrom(d, "dragModel", dragLaws());
-    const word dragName = d.get<word>("dragModel");
-    const dictionary& dragDict = d.optionalSubDict(dragName + "Coeffs");
-    s.exchange.dragCoeffs.chi = dragDict.getOrDefault<scalar>("chi", s.exchange.dragCoeffs.chi);
-    Info<< "thermalDEM: dragModel " << dragName << " (chi " << s.exchange.dragCoeffs.chi << ")"
-        << nl;
-
-    const word convection = defaultConvectionModel, cellMapping = "centre", ownVoidFraction = "cell";
-    s.exchange.nusselt = selectFrom(d, "convectionModel", convectionLaws(), convection);
-    s.mapping = selectFrom(d, "cellVoidFraction", cellMappings(), cellMapping);
-    s.particleVoidFraction.REV =
-        selectFrom(d, "particleVoidFraction", particleVoidFractions(), ownVoidFraction);
-    if (s.particleVoidFraction.REV)
-    {
-        s.particleVoidFraction.radius = d.subDict("REVCoeffs").get<scalar>("radius");
-        r.add("REVCoeffs.radius", s.particleVoidFraction.radius, true);
-    }
-    Info<< "thermalDEM: convectionModel " << d.getOrDefault<word>("convectionModel", convection)
-        << ", cellVoidFraction " << d.getOrDefault<word>("cellVoidFraction", cellMapping)
-        << ", particleVoidFraction "
-        << d.getOrDefault<word>("particleVoidFraction", ownVoidFraction)
-        << ", alphaMin " << s.alphaMin << nl;
+    const auto drag = selectModel(d, "dragModel", dragModels());
+    s.exchange.drag = drag.value(drag.coeffs);
+    s.exchange.nusselt =
+        selectModel(d, "convectionModel", convectionLaws(), defaultConvectionModel).value;
+    s.mapping = selectModel(d, "cellVoidFraction", cellMappings(), "centre").value;
+    const auto own = selectModel(d, "particleVoidFraction", particleVoidFractions(), "cell");
+    s.particleVoidFraction.REV = own.value;
+    if (own.value) s.particleVoidFraction.radius = own.coeffs.at("radius");
     Info<< "thermalDEM: coupling settings: " << r.str().c_str() << nl;
 
     s.materials = readMaterials(d);

@@ -26,8 +26,7 @@ namespace Foam
 //- The fluid-particle exchange laws and their coefficients
 struct exchangeModels
 {
-    thermalDEM::exchange::DragLaw drag = nullptr;
-    thermalDEM::exchange::DragCoeffs dragCoeffs;
+    thermalDEM::exchange::DragModel drag;      // with its coefficients bound
     thermalDEM::exchange::NusseltLaw nusselt = nullptr;
 };
 
@@ -54,15 +53,29 @@ struct cloudSettings
 //- Read the settings; g is the gravity the DEM applies [m/s2]
 cloudSettings readCloudSettings(const dictionary& dict, const vector& g);
 
-//- A word keyword whose value must be one of a library Selector's names; an unknown one
-//  stops with the list of valid names
+//- A model chosen by name from a library Selector, with its coefficients
 template<class Value>
-Value selectFrom
+struct selectedModel
+{
+    word name;
+    Value value{};
+    thermalDEM::CoefficientValues coeffs;   // complete: given ones and defaults
+};
+
+//- The one way a model is chosen: keyword key names a model of the Selector (deflt when
+//  not given; required when deflt is empty). An unknown name stops with the valid names;
+//  the model's <name>Coeffs sub-dictionary is read by its coefficient description (an
+//  unknown coefficient or a missing required one stops, naming the valid ones), and a
+//  <other>Coeffs of a model not selected stops too (it would be ignored). Logs the choice
+//  and the coefficients, values not given marked "(default)" (as logKey if given).
+template<class Value>
+selectedModel<Value> selectModel
 (
     const dictionary& dict,
     const word& key,
     const thermalDEM::Selector<Value>& models,
-    const word& deflt = word::null
+    const word& deflt = word::null,
+    const word& logKey = word::null
 );
 
 } // namespace Foam

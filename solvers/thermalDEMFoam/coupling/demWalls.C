@@ -177,7 +177,10 @@ void Foam::addDEMWalls(const fvMesh& mesh, const dictionary& dict, thermalDEM::S
                 << nl << exit(FatalIOError);
         }
         w.rigid = wd->getOrDefault<bool>("rigid", true);
-        w.thermal.adiabatic = selectFrom(*wd, "thermal", wallThermalModels(), "adiabatic");
+        w.thermal.adiabatic = selectModel
+        (
+            *wd, "thermal", wallThermalModels(), "adiabatic", "walls." + pp.name() + ".thermal"
+        ).value;
         if (!w.thermal.adiabatic) w.thermal.T = wd->get<scalar>("T");
 
         pointField pts(pp.localPoints());

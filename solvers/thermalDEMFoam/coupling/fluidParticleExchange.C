@@ -2,32 +2,7 @@
 #include "vectorConversion.H"
 
 #include "thermalDEM/exchange/particleForces.hpp"
-
-#include <cmath>
-
-namespace
-{
-
-// Laws written here, not (yet) library functions:
-
-// Prandtl number rho nu Cp / kappa [-]; 1 without a thermal conductivity (no energy equation)
-double prandtl(const Foam::carrierFluid& f)
-{
-    return f.kappa > 0 ? f.rho*f.nu*f.Cp/f.kappa : 1;
-}
-
-// Conductance over a CFD step of dt [W/K] with which the exact exponential solution of
-// m c dT/dt = hS (T_f - T) exchanges heat: G = m c (1 - exp(-hS dt/(m c)))/dt, so that
-// G (T_f - T) dt is what the particle gains over the step with T_f fixed. hS [W/K],
-// mc = m c [J/K]; G -> hS as hS dt/(m c) -> 0 (below 1e-8, hS itself, to round-off).
-double exponentialConductance(double hS, double mc, double dt)
-{
-    const double x = hS*dt/mc;
-    return x > 1e-8 ? mc*(-std::expm1(-x))/dt : hS;
-}
-
-} // namespace
-
+#include "thermalDEM/exchange/particleHeat.hpp"
 
 Foam::fluidParticleExchange::fluidParticleExchange
 (
@@ -39,14 +14,15 @@ Foam::fluidParticleExchange::fluidParticleExchange
 :
     fluid_(fluid),
     models_(models),
-    g_(g),
+    g3_(toVec3(g)),
     heat_(heat)
 {}
 
 
 void Foam::fluidParticleExchange::coefficients
 (
-    thermalDEM::Particles& P,
+    const thermalDEM::Particles& P,
+    const thermalDEM::System::CouplingFields& c,
     const std::vector<vector>& Uf,
     particleCouplingValues& values,
     scalar dt
@@ -58,21 +34,21 @@ void Foam::fluidParticleExchange::coefficients
     values.Re.assign(n, 0);
     values.h.assign(n, 0);
 
-    const scalar Pr = prandtl(fluid_);
+    const scalar Pr = heat_ ? prandtl(fluid_.rho, fluid_.nu, fluid_.Cp, fluid_.kappa) : 1;
     for (std::size_t i = 0; i < n; ++i)
     {
         const double d = 2*P.radius[i];
         const double slip = mag(Uf[i] - toVector(P.v[i]));
         const DragInput in{d, values.eps[i], slip, fluid_.rho, fluid_.nu};
-        P.beta[i] = models_.drag(in, models_.dragCoeffs);
+        c.beta[i] = models_.drag(in);
         values.Re[i] = particleReynolds(in);
-        P.hS[i] = 0;        // convection is exchanged through qExt, see particleLoads()
+        c.hS[i] = 0;        // convection is exchanged through qExt, see particleLoads()
 
         if (heat_)
         {
             const double Nu = models_.nusselt(values.Re[i], Pr, values.eps[i]);
             values.h[i] = heatTransferCoefficient(Nu, fluid_.kappa, d);
-            const double hS = values.h[i]*M_PI*d*d;
+            const double hS = surfaceConductance(values.h[i], d);
             values.G[i] = exponentialConductance(hS, 1/P.invHeatCapacity[i], dt);
         }
     }
@@ -123,7 +99,8 @@ void Foam::fluidParticleExchange::depositCoefficients
 
 void Foam::fluidParticleExchange::particleLoads
 (
-    thermalDEM::Particles& P,
+    const thermalDEM::Particles& P,
+    const thermalDEM::System::CouplingFields& c,
     const std::vector<vector>& Uf,
     const std::vector<vector>& gradpf,
     const std::vector<scalar>& Tf,
@@ -132,31 +109,16 @@ void Foam::fluidParticleExchange::particleLoads
     scalar& heatIn
 ) const
 {
-    for (std::size_t i = 0; i < P.nOwned; ++i)
+    using namespace thermalDEM::exchange;
+    for (std::size_t i = 0; i < c.n; ++i)
     {
-        P.uFluid[i] = toVec3(Uf[i]);
-        // pressure-gradient force with the hydrostatic part: p is kinematic and excludes
-        // the hydrostatic head, so the full gradient is rho (grad p + g) (buoyancy)
-        const vector gradP = fluid_.rho*(gradpf[i] + g_);
-        const auto F = thermalDEM::exchange::pressureGradientForce
-        (
-            2*P.radius[i], {gradP.x(), gradP.y(), gradP.z()}
-        );
-        P.fExt[i] = {F[0], F[1], F[2]};
+        c.uFluid[i] = toVec3(Uf[i]);
+        // p is kinematic and excludes the hydrostatic head: the full gradient carries buoyancy
+        const thermalDEM::Vec3 gradP = fullPressureGradient(fluid_.rho, toVec3(gradpf[i]), g3_);
+        c.fExt[i] = pressureGradientForce(2*P.radius[i], gradP);
         // heat: what the fluid's implicit sink took, KT T - KTTp, particle by particle
-        P.qExt[i] = heat_ ? G[i]*(Tf[i] - P.T[i]) : 0;
-        heatIn += P.qExt[i]*dt;
-    }
-}
-
-
-void Foam::fluidParticleExchange::holdParticles(thermalDEM::Particles& P, scalar dt)
-{
-    // held particles: the drag they resist with over the step; convective heat only
-    for (std::size_t i = 0; i < P.nOwned; ++i)
-    {
-        P.fluidImpulse[i] = (P.beta[i]*dt)*(P.uFluid[i] - P.v[i]);
-        P.T[i] += P.qExt[i]*dt*P.invHeatCapacity[i];
+        c.qExt[i] = heat_ ? convectiveHeatRate(G[i], Tf[i], P.T[i]) : 0;
+        heatIn += c.qExt[i]*dt;
     }
 }
 
@@ -164,7 +126,8 @@ void Foam::fluidParticleExchange::holdParticles(thermalDEM::Particles& P, scalar
 void Foam::fluidParticleExchange::depositImpulses
 (
     const particleCellMap& map,
-    const thermalDEM::Particles& P,
+    const std::vector<thermalDEM::Vec3>& impulse,
+    std::size_t nOwned,
     scalar dt,
     volVectorField& Fd
 )
@@ -173,11 +136,11 @@ void Foam::fluidParticleExchange::depositImpulses
     Fd.primitiveFieldRef() = Zero;
     // the owned particles' impulses, and the ghosts' from their owners
     std::vector<double> J(3*map.size(), 0.0);
-    for (std::size_t i = 0; i < P.nOwned; ++i)
+    for (std::size_t i = 0; i < nOwned; ++i)
     {
-        J[3*i] = P.fluidImpulse[i].x;
-        J[3*i + 1] = P.fluidImpulse[i].y;
-        J[3*i + 2] = P.fluidImpulse[i].z;
+        J[3*i] = impulse[i].x;
+        J[3*i + 1] = impulse[i].y;
+        J[3*i + 2] = impulse[i].z;
     }
     map.deposit(J, 3, [&](label c, scalar weight, const double* j)
     {

@@ -31,6 +31,8 @@ Description
 #include "particleCellMap.H"
 #include "particleCouplingValues.H"
 
+#include "thermalDEM/dem/system.hpp"
+
 #include <vector>
 
 namespace Foam
@@ -49,7 +51,7 @@ class fluidParticleExchange
 {
     const carrierFluid fluid_;
     const exchangeModels models_;
-    const vector g_;
+    const thermalDEM::Vec3 g3_;     // gravity [m/s2]
     const bool heat_;               // an energy equation (fluid T) is solved
 
 public:
@@ -65,7 +67,8 @@ public:
     //- beta, Re, h and G of the owned particles, from the fluid velocity at them (Uf)
     void coefficients
     (
-        thermalDEM::Particles& P,
+        const thermalDEM::Particles& P,
+        const thermalDEM::System::CouplingFields& c,
         const std::vector<vector>& Uf,
         particleCouplingValues& values,
         scalar dt
@@ -88,7 +91,8 @@ public:
     //  the fluid state at them; adds the heat to the particles over dt to heatIn [J]
     void particleLoads
     (
-        thermalDEM::Particles& P,
+        const thermalDEM::Particles& P,
+        const thermalDEM::System::CouplingFields& c,
         const std::vector<vector>& Uf,
         const std::vector<vector>& gradpf,
         const std::vector<scalar>& Tf,
@@ -97,15 +101,13 @@ public:
         scalar& heatIn
     ) const;
 
-    //- A frozen bed's step: the drag impulse the held particles resist with, and their
-    //  convective heating (no DEM step moves or heats them)
-    static void holdParticles(thermalDEM::Particles& P, scalar dt);
-
-    //- Fd = -sum_i w J_i /(dt V): the impulses of the DEM sub-steps
+    //- Fd = -sum_i w J_i /(dt V): the impulses of the DEM sub-steps (the first nOwned of
+    //  impulse are the owned particles')
     static void depositImpulses
     (
         const particleCellMap& map,
-        const thermalDEM::Particles& P,
+        const std::vector<thermalDEM::Vec3>& impulse,
+        std::size_t nOwned,
         scalar dt,
         volVectorField& Fd
     );

@@ -168,7 +168,7 @@ void Foam::thermalDEMCloud::buildSystem()
         FatalIOErrorInFunction(d) << err.what() << nl << exit(FatalIOError);
     }
 
-    const auto& P = sys_->particles();
+    const auto& P = sys_->view();
     values_.cell.assign(P.size(), -1);
     Info<< "thermalDEM: " << P.nOwned << " particles, " << sys_->meshes().size()
         << " wall patches, demDeltaT " << settings_.demDeltaT << nl << endl;
@@ -197,7 +197,7 @@ void Foam::thermalDEMCloud::checkSubSteps(scalar dt)
 void Foam::thermalDEMCloud::locate()
 {
     clock_.start(phaseClock::locate);
-    const particleLocator::outside out = locator_->locate(sys_->particles(), values_.cell);
+    const particleLocator::outside out = locator_->locate(sys_->view(), values_.cell);
     clock_.stop();
 
     // collective: every rank writes its state and stops together (a rank stopping alone
@@ -221,7 +221,7 @@ void Foam::thermalDEMCloud::voidFraction()
     clock_.start(phaseClock::voidFraction);
     const particleCellMap::lowest low = cellMap_->voidFraction
     (
-        sys_->particles(), values_.cell, settings_.alphaMin, alpha_, values_.eps
+        sys_->view(), values_.cell, settings_.alphaMin, alpha_, values_.eps
     );
     clock_.stop();
 
@@ -244,10 +244,10 @@ void Foam::thermalDEMCloud::voidFraction()
 
 void Foam::thermalDEMCloud::exchangeCoefficients(scalar dt)
 {
-    auto& P = sys_->particles();
+    const auto& P = sys_->view();
     clock_.start(phaseClock::exchange);
     const std::vector<vector> Uf = cellMap_->atParticles(U_, P.nOwned);
-    exchange_->coefficients(P, Uf, values_, dt);
+    exchange_->coefficients(P, sys_->coupling(), Uf, values_, dt);
     clock_.stop();
 
     clock_.start(phaseClock::deposit);
@@ -259,32 +259,35 @@ void Foam::thermalDEMCloud::exchangeCoefficients(scalar dt)
 void Foam::thermalDEMCloud::interpolate(scalar dt)
 {
     clock_.start(phaseClock::interpolate);
-    auto& P = sys_->particles();
-    const std::size_t n = P.nOwned;
+    const std::size_t n = sys_->view().nOwned;
     const volVectorField gradp(fvc::grad(pKinematic_));
     const std::vector<vector> Uf = cellMap_->atParticles(U_, n);
     const std::vector<vector> gradpf = cellMap_->atParticles(gradp, n);
     const std::vector<scalar> Tf =
         T_ ? cellMap_->atParticles(*T_, n) : std::vector<scalar>(n, 0);
-    exchange_->particleLoads(P, Uf, gradpf, Tf, values_.G, dt, report_.heatToParticles());
+    exchange_->particleLoads
+    (
+        sys_->view(), sys_->coupling(), Uf, gradpf, Tf, values_.G, dt, report_.heatToParticles()
+    );
     clock_.stop();
 }
 
 
-void Foam::thermalDEMCloud::moveParticles(scalar dt)
+std::vector<thermalDEM::Vec3> Foam::thermalDEMCloud::moveParticles(scalar dt)
 {
     clock_.start(phaseClock::DEM);
-    sys_->resetExchange();
     if (!settings_.frozen)
     {
         sys_->run(nSubSteps_);
     }
     else
     {
-        fluidParticleExchange::holdParticles(sys_->particles(), dt);
+        sys_->holdStep(dt);
     }
+    std::vector<thermalDEM::Vec3> impulse = sys_->takeFluidExchange().impulse;
     clock_.stop();
     report_.addStep(*sys_, dt);
+    return impulse;
 }
 
 
@@ -308,10 +311,10 @@ void Foam::thermalDEMCloud::evolve(scalar dt)
     if (stop_.requested()) return;
 
     interpolate(dt);
-    moveParticles(dt);
+    const std::vector<thermalDEM::Vec3> impulse = moveParticles(dt);
 
     clock_.start(phaseClock::deposit);
-    fluidParticleExchange::depositImpulses(*cellMap_, sys_->particles(), dt, Fd_);
+    fluidParticleExchange::depositImpulses(*cellMap_, impulse, sys_->view().nOwned, dt, Fd_);
     clock_.stop();
 
     // the particles that left this rank's cells move to their new one; the ghost layer

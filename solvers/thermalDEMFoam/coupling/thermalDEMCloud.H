@@ -117,7 +117,8 @@ private:
     void voidFraction();
     void exchangeCoefficients(scalar dt);
     void interpolate(scalar dt);
-    void moveParticles(scalar dt);
+    //- The DEM sub-steps (or a held bed's step); returns the particles' drag impulses
+    std::vector<thermalDEM::Vec3> moveParticles(scalar dt);
 
 public:
 
@@ -164,7 +165,7 @@ public:
     }
     //- Heat convected to the particles, all ranks [J] (collective in parallel)
     scalar heatToParticles() const { return report_.totalHeatToParticles(); }
-    label nParticles() const { return active_ ? label(sys_->particles().nOwned) : 0; }
+    label nParticles() const { return active_ ? label(sys_->view().nOwned) : 0; }
     //- Particles over all ranks (collective in parallel)
     label nGlobalParticles() const { return returnReduce(nParticles(), sumOp<label>()); }
 

@@ -43,7 +43,7 @@ void Foam::halo::setUp()
     {
         if (isA<processorPolyPatch>(pp)) patchBoxes_.append(boundBox(pp.localPoints(), false));
     }
-    const auto& P = sys_.particles();
+    const auto& P = sys_.view();
     scalar r0 = 0;
     for (std::size_t i = 0; i < P.size(); ++i) r0 = max(r0, P.radius[i]);
     rMax_ = returnReduce(r0, maxOp<scalar>());
@@ -79,7 +79,7 @@ void Foam::halo::addNeighbours()
 
 void Foam::halo::updateWidth(scalar dt)
 {
-    const auto& P = sys_.particles();
+    const auto& P = sys_.view();
     scalar v2 = 0;
     std::size_t iFast = 0;
     for (std::size_t i = 0; i < P.nOwned; ++i)
@@ -121,7 +121,7 @@ void Foam::halo::exchange()
 {
     if (!decomposed_) return;
     const phaseClock::communicationTimer timer(clock_);
-    auto& P = sys_.particles();
+    const auto& P = sys_.view();
     updateWidth(mesh_.time().deltaTValue());
 
     // Owned particles near each neighbour's processor patches
@@ -161,29 +161,9 @@ void Foam::halo::exchange()
         }
     }
 
-    // Replace the ghosts all at once, then build the lists once: the pairs of ghosts that
-    // stay (same gids) keep their history, carried over by gid from the last build.
-    const bool initialised = !sys_.neighbours().start.empty();
-    const bool stale = initialised && (listsStale_ || P.nGhost() > 0);
-    if (in.empty() && stale)
-    {
-        // no ghost now, some before: keep one old ghost and take it out, which rebuilds (its
-        // record, read from the old lists, is not used)
-        P.resize(P.nOwned + 1);
-        sys_.extractParticle(P.nOwned);
-    }
-    else
-    {
-        P.resize(P.nOwned);
-        for (std::size_t k = 0; k + 1 < in.size(); ++k)
-        {
-            const auto& M = sys_.materials()[in[k].material];
-            P.add(in[k], M.rho, M.cp, true);
-        }
-        // the last through the System: it builds the lists (once initialised)
-        if (!in.empty()) sys_.addParticle(in.back(), true);
-    }
-    listsStale_ = false;
+    // Replace the ghosts all at once, the lists built once: the pairs of ghosts that stay
+    // (same gids) keep their history, carried over by gid from the last build.
+    sys_.replaceGhosts(in);
 
     // Indices of the ghosts, by gid
     std::unordered_map<std::int64_t, std::size_t> index;
@@ -205,7 +185,7 @@ void Foam::halo::refresh()
     // owners, which have just drifted the same way; the force pass then sees equal states.
     // Point to point, non-blocking, with the sizes fixed at the last ghost exchange (no size
     // exchange: this runs every DEM sub-step).
-    auto& P = sys_.particles();
+    const auto& P = sys_.view();
     const label start = UPstream::nRequests();
     const int tag = UPstream::msgType() + 7;
     refreshRecv_.resize(domains_.size());
@@ -240,16 +220,20 @@ void Foam::halo::refresh()
         );
     }
     UPstream::waitRequests(start);
+    refreshIndex_.clear();
+    refreshState_.clear();
     for (std::size_t k = 0; k < domains_.size(); ++k)
     {
         const List<scalar>& buf = refreshRecv_[k];
         label m = 0;
         for (std::size_t g : domains_[k].ghost)
         {
-            getMotion(buf.cdata() + m, P, g);
+            refreshIndex_.push_back(g);
+            refreshState_.push_back(getMotion(buf.cdata() + m));
             m += motionWidth;
         }
     }
+    sys_.refreshGhosts(refreshIndex_, refreshState_);
 }
 
 
@@ -275,14 +259,14 @@ void Foam::halo::syncRestartHistory()
     // Each rank restored the histories of the pairs listed on its owned particles. A pair
     // across a processor boundary listed on the ghost (its smaller gid) gets its history
     // from the ghost's owner; the ghost is put back with it.
-    auto& P = sys_.particles();
+    const auto& P = sys_.view();
     PstreamBuffers pb(Pstream::commsTypes::nonBlocking);
     for (const neighbourDomain& d : domains_)
     {
         packer out;
         for (std::size_t i : d.send)
         {
-            const auto h = sys_.neighbours().history(i);
+            const auto h = sys_.pairHistory(i);
             if (h.empty()) continue;
             out.put(double(P.gid[i]));
             putPairs(out, h);
@@ -300,17 +284,9 @@ void Foam::halo::syncRestartHistory()
         while (u.more())
         {
             const std::int64_t gid = std::int64_t(u.get());
-            thermalDEM::ParticleRecord r;
-            getPairs(u, r.ownPairs);
-            std::size_t g = P.nOwned;
-            while (g < P.size() && P.gid[g] != gid) ++g;
-            if (g == P.size()) continue;
-            r.init.gid = gid;
-            r.init.x = P.x[g]; r.init.v = P.v[g]; r.init.omega = P.omega[g];
-            r.init.radius = P.radius[g]; r.init.T = P.T[g]; r.init.material = P.material[g];
-            P.remove(g);
-            sys_.insertParticle(r, true);
-            nRestored += r.ownPairs.size();
+            std::vector<thermalDEM::HistoryRecord> pairs;
+            getPairs(u, pairs);
+            if (sys_.restoreGhostHistory(gid, pairs)) nRestored += pairs.size();
         }
     }
     std::unordered_map<std::int64_t, std::size_t> index;

@@ -80,10 +80,10 @@ private:
     scalar reach_ = 0;                  // ranks within this of our box are neighbours [m]
     scalar motion_ = 0;                 // motion budget over one CFD step [m]
     scalar width_ = 0;                  // ghost layer width [m]
-    bool listsStale_ = false;           // particles moved between owned and ghost since the
-                                        // last neighbour-list build
     std::vector<thermalDEM::Vec3> xExchanged_;  // owned centres at the last exchange
     std::vector<List<scalar>> refreshSend_, refreshRecv_;    // buffers of refresh()
+    std::vector<std::size_t> refreshIndex_;
+    std::vector<thermalDEM::System::GhostState> refreshState_;
 
     void addNeighbours();
     void updateWidth(scalar dt);
@@ -121,7 +121,6 @@ public:
     scalar motionBudget() const { return motion_; }
     scalar width() const { return width_; }
     const std::vector<thermalDEM::Vec3>& exchangedCentres() const { return xExchanged_; }
-    void listsStale(bool stale) { listsStale_ = stale; }
 };
 
 } // namespace Foam

@@ -29,14 +29,14 @@ Foam::migration::migration
 void Foam::migration::setUp()
 {
     if (!decomposed_) return;
-    nGlobal_ = returnReduce(label(sys_.particles().nOwned), sumOp<label>());
+    nGlobal_ = returnReduce(label(sys_.view().nOwned), sumOp<label>());
 }
 
 
 std::vector<std::size_t> Foam::migration::relocate(particleCouplingValues& values)
 {
     // Where the owned particles are now; the motion budget of the ghost layer
-    const auto& P = sys_.particles();
+    const auto& P = sys_.view();
     const std::size_t n = P.nOwned;
     const auto& xExchanged = halo_.exchangedCentres();
     values.cell.resize(n, -1);
@@ -66,53 +66,40 @@ void Foam::migration::run(particleCouplingValues& values, runStop& stop)
 {
     if (!decomposed_) return;
     const phaseClock::communicationTimer timer(clock_);
-    auto& P = sys_.particles();
-    const std::size_t n = P.nOwned;
+    const std::size_t n = sys_.view().nOwned;
     const auto& domains = halo_.domains();
     const std::vector<std::size_t> leaving = relocate(values);
 
-    // Records of the leaving particles: state and the history of their contacts
-    std::unordered_map<std::int64_t, std::vector<thermalDEM::System::ContactRecord>> wallsOf;
-    std::unordered_map<std::size_t, std::vector<thermalDEM::HistoryRecord>> heldOf;
+    // The leaving particles' records (state and the history of their contacts); they stay
+    // here as ghosts until the ghost exchange that follows, so that their pairs with the
+    // particles staying keep their history through the list builds until then.
+    std::vector<particleCouplingValues::one> leavingValues;
+    for (std::size_t i : leaving) leavingValues.push_back(values.at(i));
+    std::vector<thermalDEM::ParticleRecord> records;
     if (!leaving.empty())
     {
-        for (const auto& r : sys_.contactHistory())
-        {
-            if (r.kind != thermalDEM::System::ContactRecord::pair) wallsOf[r.gid].push_back(r);
-        }
-        const auto& nl = sys_.neighbours();
-        std::vector<char> isLeaving(P.size(), 0);
+        std::vector<char> isLeaving(n, 0);
         for (std::size_t i : leaving) isLeaving[i] = 1;
-        for (std::size_t e = 0; e < nl.j.size(); ++e)
-        {
-            if (!isLeaving[nl.j[e]] || nl.vn0[e] == 0) continue;
-            thermalDEM::ContactState s;
-            s.shear = nl.shear[e];
-            s.vn0 = nl.vn0[e];
-            if (!nl.roll.empty()) s.roll = nl.roll[e];
-            heldOf[nl.j[e]].push_back({P.gid[nl.owner[e]], s});
-        }
+        std::vector<std::size_t> stay;
+        for (std::size_t i = 0; i < n; ++i) if (!isLeaving[i]) stay.push_back(i);
+        values.keep(stay, n, stay.size());
+        records = sys_.removeOwned(leaving, true);
     }
+
     PstreamBuffers pb(Pstream::commsTypes::nonBlocking);
     std::vector<packer> out(domains.size());
     label nUnsent = 0;
-    for (std::size_t i : leaving)
+    for (std::size_t k = 0; k < records.size(); ++k)
     {
         packer rec;
-        putMigrant
-        (
-            rec, P, i, values.at(i), sys_.neighbours().history(i), heldOf[i],
-            wallsOf[P.gid[i]]
-        );
+        putMigrant(rec, records[k], leavingValues[k]);
         // to every neighbour whose mesh box holds it; the one whose cells hold it keeps it
+        const point x = toVector(records[k].init.x);
         bool sent = false;
-        for (std::size_t k = 0; k < domains.size(); ++k)
+        for (std::size_t d = 0; d < domains.size(); ++d)
         {
-            if (!expanded(domains[k].box, 1e-6*halo_.width()).contains(toVector(P.x[i])))
-            {
-                continue;
-            }
-            appendMigrant(out[k], rec);
+            if (!expanded(domains[d].box, 1e-6*halo_.width()).contains(x)) continue;
+            appendMigrant(out[d], rec);
             sent = true;
         }
         if (!sent) ++nUnsent;
@@ -138,38 +125,17 @@ void Foam::migration::run(particleCouplingValues& values, runStop& stop)
         }
     }
 
-    // The leaving particles become ghosts here (until the ghost exchange that follows): their
-    // pairs with the particles staying keep their history through the next list build.
-    if (!leaving.empty())
-    {
-        std::vector<char> isLeaving(n, 0);
-        for (std::size_t i : leaving) isLeaving[i] = 1;
-        std::vector<std::size_t> order;
-        order.reserve(P.size());
-        for (std::size_t i = 0; i < n; ++i) if (!isLeaving[i]) order.push_back(i);
-        const std::size_t nStay = order.size();
-        for (std::size_t i : leaving) order.push_back(i);
-        for (std::size_t i = n; i < P.size(); ++i) order.push_back(i);
-        P.permute(order);
-        P.nOwned = nStay;
-        values.keep(order, n, nStay);
-        halo_.listsStale(true);
-    }
-
     // Arrivals: their ghost copy here (if any) is replaced by the owned particle, with its
-    // history; insertParticle rebuilds the lists (history carried by gid) and restores it.
+    // history (the lists built once, history carried by gid, then restored)
+    std::vector<thermalDEM::ParticleRecord> arrived;
     for (const migrant& a : arrivals)
     {
-        for (std::size_t g = P.nOwned; g < P.size(); ++g)
-        {
-            if (P.gid[g] == a.r.init.gid) { P.remove(g); break; }
-        }
-        sys_.insertParticle(a.r, false);
+        arrived.push_back(a.r);
         values.append(a.values);
-        halo_.listsStale(false);
     }
+    if (!arrived.empty()) sys_.insertOwned(arrived);
 
-    const label nNow = returnReduce(label(P.nOwned), sumOp<label>());
+    const label nNow = returnReduce(label(sys_.view().nOwned), sumOp<label>());
     if (nNow != nGlobal_)
     {
         const label nLost = nGlobal_ - nNow;

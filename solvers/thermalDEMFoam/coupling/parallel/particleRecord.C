@@ -26,15 +26,29 @@ thermalDEM::ContactState unpacker::state()
 }
 
 
+void putGhost(packer& out, const thermalDEM::ParticleInit& p)
+{
+    out.put(double(p.gid));
+    out.put(p.x);
+    out.put(p.v);
+    out.put(p.omega);
+    out.put(p.radius);
+    out.put(p.T);
+    out.put(double(p.material));
+}
+
+
 void putGhost(packer& out, const thermalDEM::Particles& P, std::size_t i)
 {
-    out.put(double(P.gid[i]));
-    out.put(P.x[i]);
-    out.put(P.v[i]);
-    out.put(P.omega[i]);
-    out.put(P.radius[i]);
-    out.put(P.T[i]);
-    out.put(double(P.material[i]));
+    thermalDEM::ParticleInit p;
+    p.gid = P.gid[i];
+    p.x = P.x[i];
+    p.v = P.v[i];
+    p.omega = P.omega[i];
+    p.radius = P.radius[i];
+    p.T = P.T[i];
+    p.material = P.material[i];
+    putGhost(out, p);
 }
 
 
@@ -61,12 +75,14 @@ void putMotion(double* buf, const thermalDEM::Particles& P, std::size_t i)
 }
 
 
-void getMotion(const double* buf, thermalDEM::Particles& P, std::size_t g)
+thermalDEM::System::GhostState getMotion(const double* buf)
 {
-    P.x[g] = {buf[0], buf[1], buf[2]};
-    P.v[g] = {buf[3], buf[4], buf[5]};
-    P.omega[g] = {buf[6], buf[7], buf[8]};
-    P.T[g] = buf[9];
+    thermalDEM::System::GhostState s;
+    s.x = {buf[0], buf[1], buf[2]};
+    s.v = {buf[3], buf[4], buf[5]};
+    s.omega = {buf[6], buf[7], buf[8]};
+    s.T = buf[9];
+    return s;
 }
 
 
@@ -90,26 +106,22 @@ void getPairs(unpacker& in, std::vector<thermalDEM::HistoryRecord>& pairs)
 void putMigrant
 (
     packer& rec,
-    const thermalDEM::Particles& P,
-    std::size_t i,
-    const particleCouplingValues::one& values,
-    const std::vector<thermalDEM::HistoryRecord>& ownPairs,
-    const std::vector<thermalDEM::HistoryRecord>& heldByPartners,
-    const std::vector<thermalDEM::System::ContactRecord>& walls
+    const thermalDEM::ParticleRecord& r,
+    const particleCouplingValues::one& values
 )
 {
-    putGhost(rec, P, i);
-    rec.put(P.f[i]); rec.put(P.torque[i]); rec.put(P.Q[i]);
-    rec.put(P.fExt[i]); rec.put(P.uFluid[i]); rec.put(P.fluidImpulse[i]);
-    rec.put(P.qExt[i]); rec.put(P.beta[i]); rec.put(P.hS[i]); rec.put(P.TFluid[i]);
-    rec.put(P.fluidHeat[i]);
+    putGhost(rec, r.init);
+    rec.put(r.f); rec.put(r.torque); rec.put(r.Q);
+    rec.put(r.fExt); rec.put(r.uFluid); rec.put(r.fluidImpulse);
+    rec.put(r.qExt); rec.put(r.beta); rec.put(r.hS); rec.put(r.TFluid);
+    rec.put(r.fluidHeat);
     rec.put(values.eps); rec.put(values.h); rec.put(values.Re); rec.put(values.G);
-    putPairs(rec, ownPairs);
-    putPairs(rec, heldByPartners);
-    rec.put(double(walls.size()));
-    for (const auto& w : walls)
+    putPairs(rec, r.ownPairs);
+    putPairs(rec, r.heldByPartners);
+    rec.put(double(r.walls.size()));
+    for (const auto& w : r.walls)
     {
-        rec.put(double(w.kind)); rec.put(double(w.other)); rec.put(double(w.tri));
+        rec.put(double(w.mesh)); rec.put(double(w.wall)); rec.put(double(w.tri));
         rec.put(w.state);
     }
 }
@@ -140,7 +152,7 @@ migrant getMigrant(unpacker& in)
     for (label m = label(in.get()); m > 0; --m)
     {
         thermalDEM::ParticleRecord::Wall w;
-        w.mesh = label(in.get()) == thermalDEM::System::ContactRecord::triangle;
+        w.mesh = in.get() != 0;
         w.wall = std::uint32_t(in.get());
         w.tri = std::uint32_t(in.get());
         w.state = in.state();

@@ -56,13 +56,14 @@ struct unpacker
 };
 
 // Ghost: what the force pass needs of a particle another rank owns
+void putGhost(packer& out, const thermalDEM::ParticleInit& p);
 void putGhost(packer& out, const thermalDEM::Particles& P, std::size_t i);
 thermalDEM::ParticleInit getGhost(unpacker& in);
 
 // Motion of a ghost after a drift, motionWidth doubles at buf
 constexpr int motionWidth = 10;
 void putMotion(double* buf, const thermalDEM::Particles& P, std::size_t i);
-void getMotion(const double* buf, thermalDEM::Particles& P, std::size_t g);
+thermalDEM::System::GhostState getMotion(const double* buf);
 
 // Pair histories
 void putPairs(packer& out, const std::vector<thermalDEM::HistoryRecord>& pairs);
@@ -78,12 +79,8 @@ struct migrant
 void putMigrant
 (
     packer& rec,
-    const thermalDEM::Particles& P,
-    std::size_t i,
-    const particleCouplingValues::one& values,
-    const std::vector<thermalDEM::HistoryRecord>& ownPairs,
-    const std::vector<thermalDEM::HistoryRecord>& heldByPartners,
-    const std::vector<thermalDEM::System::ContactRecord>& walls
+    const thermalDEM::ParticleRecord& r,
+    const particleCouplingValues::one& values
 );
 void appendMigrant(packer& out, const packer& rec);
 migrant getMigrant(unpacker& in);
