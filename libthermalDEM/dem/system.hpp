@@ -63,9 +63,10 @@ public:
     // time() and steps() do not advance.
     void holdStep(double dt);
 
-    // Access. The mutable particles() is to be removed: callers should use the narrow calls
-    // below (coupling(), takeFluidExchange(), replaceGhosts(), refreshGhosts(), removeOwned(),
-    // insertOwned()) and view() to read.
+    // Access. Callers use the narrow calls below (coupling(), takeFluidExchange(),
+    // replaceGhosts(), refreshGhosts(), removeOwned(), insertOwned(), holdStep() ...) and
+    // view() to read. The mutable particles() is left only for the unit tests that set up
+    // states by hand; the solver does not use it.
     Particles& particles() { return p_; }
     const Particles& particles() const { return p_; }
     const Particles& view() const { return p_; }

@@ -52,7 +52,8 @@ struct BrownLawlerCoeffs
 };
 
 // Old name, the coefficients handed to every law through DragLaw (only BrownLawler reads
-// them); kept while the solver uses dragLaws(). New code: dragModels().
+// them); the solver no longer uses it, the tests and equilibrium.hpp still do. New code:
+// dragModels().
 using DragCoeffs = BrownLawlerCoeffs;
 
 // Re_p = eps d |u_f - u_p| / nu_f [-] (seed eq. 8). Throws InputError on bad input.
@@ -120,8 +121,9 @@ using DragFactory = DragModel (*)(const CoefficientValues&);
 //   DragModel beta = s.select(name)(s.read(name, {{"chi", 4.5}}));
 const Selector<DragFactory>& dragModels();
 
-// Old entry points, kept while the solver uses them: the laws behind one signature with the
-// shared DragCoeffs (read by BrownLawler only), and their selector.
+// Old entry points, no longer used by the solver (the tests and equilibrium.hpp still use
+// them): the laws behind one signature with the shared DragCoeffs (read by BrownLawler
+// only), and their selector. New code: dragModels().
 using DragLaw = double (*)(const DragInput&, const DragCoeffs&);
 double DiFelice(const DragInput& in, const DragCoeffs&);
 double WenYu(const DragInput& in, const DragCoeffs&);

@@ -9,10 +9,6 @@
 namespace thermalDEM {
 namespace exchange {
 
-// The old name of Vec3, still used by the solver (thermalDEMCloud.C); to be removed once the
-// solver says Vec3.
-using Vector = Vec3;
-
 // The fluid side of a wall plane, {x : normal . (x - point) >= 0}, as the void fraction clips
 // with it (geometry only; the DEM's wall with material and temperature is dem/walls.hpp's
 // PlaneWall). normal need not be of unit length (it is normalised), but must not be zero.

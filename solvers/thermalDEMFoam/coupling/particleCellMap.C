@@ -33,8 +33,8 @@ Foam::particleCellMap::lowest Foam::particleCellMap::voidFraction
     const std::size_t n = P.nOwned;
     const std::size_t nAll = P.size();          // the owned, then the ghosts
 
-    std::vector<thermalDEM::exchange::Vector> centres(nAll);
-    for (std::size_t i = 0; i < nAll; ++i) centres[i] = toArray(P.x[i]);
+    std::vector<thermalDEM::Vec3> centres(nAll);
+    for (std::size_t i = 0; i < nAll; ++i) centres[i] = P.x[i];
     const SphereSet spheres(centres.data(), P.radius.data(), nAll);
 
     // The mapping asks for each particle's centre first (then, for divided, its 28 other
@@ -43,7 +43,7 @@ Foam::particleCellMap::lowest Foam::particleCellMap::voidFraction
     // the tree until one is found here, then walked from.
     std::size_t next = 0;
     label seed = -1;
-    CellLocator locator = [&](const thermalDEM::exchange::Vector& q) -> long
+    CellLocator locator = [&](const thermalDEM::Vec3& q) -> long
     {
         if (next < nAll && q == centres[next])
         {

@@ -18,8 +18,6 @@ inline thermalDEM::Vec3 toVec3(const vector& v) { return {v.x(), v.y(), v.z()}; 
 
 inline vector toVector(const thermalDEM::Vec3& v) { return vector(v.x, v.y, v.z); }
 
-inline thermalDEM::exchange::Vector toArray(const thermalDEM::Vec3& v) { return {v.x, v.y, v.z}; }
-
 } // namespace Foam
 
 #endif
