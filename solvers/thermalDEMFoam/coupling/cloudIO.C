@@ -93,13 +93,13 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::cloudIO::readRestartState
     s->f = vectorIOField(read("f"));
     s->torque = vectorIOField(read("torque"));
     s->Q = scalarIOField(read("Q"));
-    // decomposePar does not split contactHistory: read the undecomposed case's
-    // (records of particles not owned here are ignored by the restore)
+    // decomposePar does not split contactHistory: read the undecomposed case's (records of
+    // particles not owned here are ignored by the restore); on one rank the two are one
     const fileName local = cloudDir/"contactHistory";
     const fileName global =
         time.globalPath()/time.timeName()/cloud::prefix/cloudName/"contactHistory";
     if (isFile(local)) s->history = readContactHistory(local);
-    else if (Pstream::parRun() && isFile(global)) s->history = readContactHistory(global);
+    else if (isFile(global)) s->history = readContactHistory(global);
     return s;
 }
 

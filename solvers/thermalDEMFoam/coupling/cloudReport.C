@@ -102,6 +102,8 @@ void Foam::cloudReport::printResources(Ostream& os, label n, const phaseClock& c
             if (key == "VmHWM:") { status >> peakMB; peakMB /= 1024; break; }
         }
     }
+    // The branch stays: it chooses what the closing line says (one rank: memory and particles;
+    // decomposed: communication share and per-rank ranges, which mean nothing on one rank)
     if (!Pstream::parRun())
     {
         os  << "thermalDEM: peak memory " << peakMB << " MB, " << n << " particles" << nl << endl;

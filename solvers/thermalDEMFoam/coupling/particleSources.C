@@ -77,7 +77,9 @@ particleSet readCloud
 
 
 // constant/<file>; in a decomposed run the undecomposed case's, streamed: each rank keeps
-// the particles its cells hold as it reads, so that no rank holds all of them
+// the particles its cells hold as it reads, so that no rank holds all of them. The branch
+// stays: on one rank every particle is kept, so that one outside the mesh is reported by
+// the locate phase with its id; the decomposed read can only count the ones no rank holds.
 particleSet readPositionsFile
 (
     const fvMesh& mesh,
@@ -154,7 +156,10 @@ vectorField fillRegion(const dictionary& fd, scalar r, const particleLocator& lo
     const label maxTries = 1000*n;
     label tries = 0;
     // In parallel a candidate is in the mesh when some rank's cells hold it: candidates are
-    // drawn in chunks and tested by every rank at once (the same sequence as in serial).
+    // drawn in chunks and tested by every rank at once. This branch stays: the serial draw
+    // below takes the three numbers in the order the compiler evaluates point's arguments
+    // (GCC: z, y, x), the chunked draw in x, y, z, so the two give different beds; one code
+    // path would change the bed of one of them.
     const bool par = Pstream::parRun();
     const label chunk = par ? 4096 : 1;
     List<point> cand;

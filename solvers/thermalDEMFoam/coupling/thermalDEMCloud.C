@@ -2,6 +2,7 @@
 #include "cloudIO.H"
 #include "demWalls.H"
 #include "particleSources.H"
+#include "parallel/ranks.H"
 
 #include "wallFvPatch.H"
 
@@ -206,7 +207,7 @@ void Foam::thermalDEMCloud::locate()
     if (nOutsideAll)
     {
         const word t = mesh_.time().timeName();
-        const std::string ids = out.firstIds + (Pstream::parRun() ? " on this rank" : "");
+        const std::string ids = out.firstIds + ranks::onThisRank();
         stop_.request(FUNCTION_NAME, [=](Ostream& os)
         {
             os  << nOutsideAll << " particles are outside the mesh at t = " << t
