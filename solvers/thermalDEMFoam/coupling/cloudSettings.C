@@ -107,17 +107,6 @@ thermalDEM::DEMSettings readDEMSettings(const dictionary& d, scalar dt, const ve
 }
 
 
-// The particles' own void fraction: the cells' (cell) or the seed's REV sphere (REV), whose
-// radius [m] has no default
-const thermalDEM::Selector<bool>& particleVoidFractions()
-{
-    using S = thermalDEM::Selector<bool>;
-    static const S s = S::withCoefficients("particleVoidFraction", {
-        {"REV", {true, {{"radius", thermalDEM::requiredCoefficient, "m"}}}},
-        {"cell", {false, {}}}});
-    return s;
-}
-
 } // namespace
 
 
@@ -150,8 +139,11 @@ Foam::cloudSettings Foam::readCloudSettings(const dictionary& d, const vector& g
         selectModel(d, "convectionModel", convectionLaws(), defaultConvectionModel).value;
     s.mapping = selectModel(d, "cellVoidFraction", cellMappings(), "centre").value;
     const auto own = selectModel(d, "particleVoidFraction", particleVoidFractions(), "cell");
-    s.particleVoidFraction.REV = own.value;
-    if (own.value) s.particleVoidFraction.radius = own.coeffs.at("radius");
+    s.particleVoidFraction.REV = own.value == ParticleVoidFraction::REV;
+    if (s.particleVoidFraction.REV)
+    {
+        s.particleVoidFraction.radius = assign(REVCoeffs::fields(), own.coeffs).radius;
+    }
     Info<< "thermalDEM: coupling settings: " << r.str().c_str() << nl;
 
     s.materials = readMaterials(d);

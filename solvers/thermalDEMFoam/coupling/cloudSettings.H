@@ -19,6 +19,7 @@ Description
 #include "thermalDEM/exchange/cellVoidFraction.hpp"
 #include "thermalDEM/exchange/convection.hpp"
 #include "thermalDEM/exchange/drag.hpp"
+#include "thermalDEM/exchange/particleVoidFraction.hpp"
 
 namespace Foam
 {

@@ -71,7 +71,7 @@ Foam::selectedModel<Value> Foam::selectModel
         if (c.required() && !givenCoeffs.count(c.name))
         {
             FatalIOErrorInFunction(cd ? *cd : dict)
-                << coeffsKey << " lacks " << c.name << " [" << c.unit << "], which "
+                << coeffsKey << " lacks " << c.name.c_str() << " [" << c.unit.c_str() << "], which "
                 << key << " " << m.name << " requires" << nl
                 << "    Valid " << coeffsKey << " coefficients are: " << valid.c_str() << nl
                 << exit(FatalIOError);
