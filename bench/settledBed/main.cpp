@@ -256,12 +256,12 @@ int main(int argc, char** argv)
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     const auto e1 = sys.energy();
-    const double n = double(sys.particles().nOwned);
+    const double n = double(sys.view().nOwned);
     const double rate = n * o.steps / sec;
 
     std::printf("particles: %ld, steps: %ld, wall time of the steps: %.3f s (cpu %.3f s), "
                 "neighbour builds: %ld\n", long(n), o.steps, sec, cpu, sys.neighbours().builds);
-    std::printf("cost per particle-step: %.1f ns (wall)\n", 1e9 * sec / (double(sys.particles().nOwned) * o.steps));
+    std::printf("cost per particle-step: %.1f ns (wall)\n", 1e9 * sec / (double(sys.view().nOwned) * o.steps));
     long touching = 0;
     touching = sys.neighbours().touching();
     std::printf("neighbour-list pairs: %zu, touching: %ld\n", sys.neighbours().j.size(), touching);

@@ -63,12 +63,10 @@ public:
     // time() and steps() do not advance.
     void holdStep(double dt);
 
-    // Access. Callers use the narrow calls below (coupling(), takeFluidExchange(),
-    // replaceGhosts(), refreshGhosts(), removeOwned(), insertOwned(), holdStep() ...) and
-    // view() to read. The mutable particles() is left only for the unit tests that set up
-    // states by hand; the solver does not use it.
-    Particles& particles() { return p_; }
-    const Particles& particles() const { return p_; }
+    // Access, read-only: the particle arrays and the lists are the system's own. Callers
+    // write through the narrow calls below (coupling(), takeFluidExchange(), replaceGhosts(),
+    // refreshGhosts(), removeOwned(), insertOwned(), restoreLastForces(), holdStep() ...);
+    // initial states are given as ParticleInit to addParticle().
     const Particles& view() const { return p_; }
     const MaterialTable& materials() const { return mats_; }
     const DEMSettings& settings() const { return set_; }
@@ -106,7 +104,7 @@ public:
     std::size_t insertParticle(const ParticleRecord& r, bool ghost = false);
 
     // --- Narrow API for the coupling and for a domain-decomposed caller ------------------
-    // Each replaces a direct edit of particles() by the solver (thermalDEMCloud*.C):
+    // Each replaces a direct edit of the particle arrays the solver once made:
 
     // The coupling fields of the owned particles, writable, nothing else. Replaces the
     // writes P.fExt[i], P.qExt[i], P.beta[i], P.uFluid[i], P.hS[i], P.TFluid[i].

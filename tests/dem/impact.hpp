@@ -46,7 +46,7 @@ struct ImpactResult
 inline ImpactResult runImpact(System& sys, long maxSteps = 10000000)
 {
     sys.initialise();
-    auto& p = sys.particles();
+    const auto& p = sys.view();
     ImpactResult r;
     bool touched = false;
     auto overlap = [&]()

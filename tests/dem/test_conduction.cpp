@@ -46,9 +46,10 @@ TEST(Conduction, pressedPairConductance)
     q.material = 1;
     sys.addParticle(p);
     sys.addParticle(q);
-    auto& P = sys.particles();
-    P.fExt[0] = {F, 0, 0};      // press together: the contact force balances these
-    P.fExt[1] = {-F, 0, 0};
+    const System::CouplingFields c = sys.coupling();
+    c.fExt[0] = {F, 0, 0};      // press together: the contact force balances these
+    c.fExt[1] = {-F, 0, 0};
+    const auto& P = sys.view();
     sys.initialise();
     sys.run(19);
     const double T0 = P.T[0], T1 = P.T[1];      // temperatures the last step's Q is made from
@@ -80,14 +81,14 @@ TEST(Conduction, pressedOnHotWall)
     w.thermal.adiabatic = false;
     w.thermal.T = 500;
     sys.addWall(w);
-    sys.particles().fExt[0] = {0, 0, -F};
+    sys.coupling().fExt[0] = {0, 0, -F};
     sys.initialise();
     sys.run(19);
-    const double T0 = sys.particles().T[0];
+    const double T0 = sys.view().T[0];
     sys.step();
     const double H = 2 * l * std::cbrt(3 * F * R / (4 * Es));
     // 1e-6: as above, static contact at the equilibrium overlap
-    EXPECT_NEAR(sys.particles().Q[0] / (H * (500 - T0)), 1, 1e-6);
+    EXPECT_NEAR(sys.view().Q[0] / (H * (500 - T0)), 1, 1e-6);
 }
 
 // A chain of particles between a hot and a cold wall, pressed to a uniform force, reaches the
@@ -133,7 +134,7 @@ TEST(Conduction, chainBetweenWallsReachesLinearProfile)
     const double mc = 2700 * 4.0 / 3.0 * M_PI * R * R * R * 0.9;
     const double tau = mc / Hpp * N * N;    // slowest diffusive mode, generously
     sys.run(long(20 * tau / 2e-6));
-    const auto& P = sys.particles();
+    const auto& P = sys.view();
     for (int k = 0; k < N; ++k)
     {
         const long i = sys.indexOf(k);

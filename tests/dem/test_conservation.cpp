@@ -70,14 +70,14 @@ TEST(Conservation, momentumWithoutWalls)
     auto momentum = [&]()
     {
         Vec3 P;
-        const auto& p = sys.particles();
+        const auto& p = sys.view();
         for (std::size_t i = 0; i < p.nOwned; ++i) P += p.mass[i] * p.v[i];
         return P;
     };
     const Vec3 P0 = momentum();
     double scale = 0;
-    for (std::size_t i = 0; i < sys.particles().nOwned; ++i)
-        scale += sys.particles().mass[i] * norm(sys.particles().v[i]);
+    for (std::size_t i = 0; i < sys.view().nOwned; ++i)
+        scale += sys.view().mass[i] * norm(sys.view().v[i]);
     sys.run(5000);
     EXPECT_GT(sys.energy().dissipated, 0);     // contacts happened and dissipated
     // round-off: 125 particles x 5000 steps of sums of O(scale) terms, far below 1e-12 scale
@@ -104,10 +104,10 @@ TEST(Conservation, heatWithConductionOnly)
     sys.initialise();
     const double H0 = sys.energy().heat;
     double Tmin0 = 1e9, Tmax0 = 0;
-    for (double T : sys.particles().T) { Tmin0 = std::min(Tmin0, T); Tmax0 = std::max(Tmax0, T); }
+    for (double T : sys.view().T) { Tmin0 = std::min(Tmin0, T); Tmax0 = std::max(Tmax0, T); }
     sys.run(20000);
     double spread = 0;
-    for (double T : sys.particles().T) spread = std::max(spread, T);
+    for (double T : sys.view().T) spread = std::max(spread, T);
     EXPECT_LT(spread, Tmax0 - 1e-3);            // heat did flow (hottest particle cooled)
     // round-off: each step adds sum(dt Q_i) with Q_i pairwise antisymmetric; 1e-13 relative
     // allows 2e4 steps x 125 particles of 1e-16 errors

@@ -30,10 +30,11 @@ TEST(Coupling, implicitDragIsExactAndStable)
     for (double stiffness : {0.5, 1e3})
     {
         System sys = single(1e-5, {0, 0, 0});
-        auto& p = sys.particles();
+        const auto& p = sys.view();
         const double m = p.mass[0], beta = stiffness * m / 1e-5;
-        p.beta[0] = beta;
-        p.uFluid[0] = {0.2, 0, -0.1};
+        const System::CouplingFields c = sys.coupling();
+        c.beta[0] = beta;
+        c.uFluid[0] = {0.2, 0, -0.1};
         sys.initialise();
         sys.run(50);
         const double f = std::exp(-beta * 50e-5 / m);
@@ -49,9 +50,9 @@ TEST(Coupling, implicitDragIsExactAndStable)
 TEST(Coupling, terminalVelocityWithGravity)
 {
     System sys = single(1e-5, {0, 0, -9.81});
-    auto& p = sys.particles();
+    const auto& p = sys.view();
     const double m = p.mass[0], beta = 20 * m / 1e-5;    // relaxation time 5e-7 s << dt
-    p.beta[0] = beta;
+    sys.coupling().beta[0] = beta;
     sys.initialise();
     sys.run(10);
     // exact relaxation over 10 steps of 20 relaxation times: converged to round-off
@@ -77,13 +78,14 @@ TEST(Coupling, exchangedMomentumAndHeatBalance)
     System sys(mats, s);
     std::mt19937 rng(9);
     fillGas(sys, g, rng);
-    auto& p = sys.particles();
-    for (std::size_t i = 0; i < p.nOwned; ++i)
+    const auto& p = sys.view();
+    const System::CouplingFields c = sys.coupling();
+    for (std::size_t i = 0; i < c.n; ++i)
     {
-        p.beta[i] = 1e3 * p.mass[i];
-        p.uFluid[i] = {0.1, 0, 0.3};
-        p.hS[i] = 1e-3;
-        p.TFluid[i] = 350;
+        c.beta[i] = 1e3 * p.mass[i];
+        c.uFluid[i] = {0.1, 0, 0.3};
+        c.hS[i] = 1e-3;
+        c.TFluid[i] = 350;
     }
     sys.initialise();
     Vec3 P0;
@@ -113,10 +115,11 @@ TEST(Coupling, exchangedMomentumAndHeatBalance)
 TEST(Coupling, externalForceAndHeat)
 {
     System sys = single(1e-5, {0, 0, 0});
-    auto& p = sys.particles();
+    const auto& p = sys.view();
     const double m = p.mass[0], c = 1000;
-    p.fExt[0] = {m * 2.0, 0, 0};        // 2 m/s2
-    p.qExt[0] = 0.5;                    // W
+    const System::CouplingFields hooks = sys.coupling();
+    hooks.fExt[0] = {m * 2.0, 0, 0};    // 2 m/s2
+    hooks.qExt[0] = 0.5;                // W
     sys.initialise();
     sys.run(1000);
     // constant force and heat: velocity Verlet and Euler are exact for these (round-off)

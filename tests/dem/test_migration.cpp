@@ -66,14 +66,14 @@ TEST(Migration, extractAndInsertMidContactChangesNothing)
     const ParticleRecord r = mig.extractParticle(std::size_t(mig.indexOf(0)));
     EXPECT_FALSE(r.ownPairs.empty() && r.heldByPartners.empty());
     EXPECT_FALSE(r.walls.empty());
-    EXPECT_EQ(mig.particles().size(), 2u);
+    EXPECT_EQ(mig.view().size(), 2u);
     mig.insertParticle(r);
     ref.run(total - half);
     mig.run(total - half);
     for (std::int64_t g = 0; g < 3; ++g)
     {
-        const auto& P = ref.particles();
-        const auto& Q = mig.particles();
+        const auto& P = ref.view();
+        const auto& Q = mig.view();
         const long i = ref.indexOf(g), k = mig.indexOf(g);
         // the moved particle is stored last, so forces are summed in another order: round-off
         // differences only (measured 1e-14 relative, bound 1e-10); losing the history instead
@@ -104,8 +104,8 @@ TEST(Migration, losingTheHistoryIsVisible)
     ref.run(2000);
     mig.run(2000);
     const long i = ref.indexOf(0), k = mig.indexOf(0);
-    EXPECT_GT(std::abs(ref.particles().v[i].x - mig.particles().v[k].x),
-              1e-3 * std::abs(ref.particles().v[i].x));
+    EXPECT_GT(std::abs(ref.view().v[i].x - mig.view().v[k].x),
+              1e-3 * std::abs(ref.view().v[i].x));
 }
 
 // Restart: a new System built from a saved state (positions, velocities, spins, temperatures,
@@ -121,7 +121,7 @@ TEST(Migration, restartFromSavedStateAndHistory)
     }
     const auto history = ref.contactHistory();
     EXPECT_GE(history.size(), 4u);      // two pairs and at least two floor contacts
-    const Particles saved = ref.particles();
+    const Particles saved = ref.view();
 
     System fresh = [&]()
     {
@@ -141,19 +141,18 @@ TEST(Migration, restartFromSavedStateAndHistory)
         return sys;
     }();
     fresh.initialise();
-    auto& P = fresh.particles();
-    for (std::size_t i = 0; i < P.nOwned; ++i)
-    {
-        P.f[i] = saved.f[i];            // velocity Verlet starts from the last step's forces
-        P.torque[i] = saved.torque[i];
-    }
+    const auto& P = fresh.view();
+    // velocity Verlet starts from the last step's forces (heat rates: fresh's own, as before)
+    fresh.restoreLastForces({saved.f.begin(), saved.f.begin() + saved.nOwned},
+                            {saved.torque.begin(), saved.torque.begin() + saved.nOwned},
+                            {P.Q.begin(), P.Q.begin() + P.nOwned});
     EXPECT_EQ(fresh.restoreContactHistory(history), history.size());
     ref.run(2000);
     fresh.run(2000);
     for (std::int64_t g = 0; g < 3; ++g)
     {
         const long i = ref.indexOf(g), j = fresh.indexOf(g);
-        const auto& A = ref.particles();
+        const auto& A = ref.view();
         // same particles in the same order, same history: the same arithmetic up to round-off
         // (bound as in the migration test; losingTheHistoryIsVisible shows what is at stake)
         EXPECT_NEAR(A.v[i].x, P.v[j].x, 1e-10 * (std::abs(A.v[i].x) + 1e-3)) << "gid " << g;

@@ -45,9 +45,9 @@ TEST(Rolling, decelerationOfARollingSphere)
     // steps): the EPSD dashpot takes an impulse then. The steady deceleration is measured
     // after that, between 4 and 20 ms (the sphere stops after ~0.14 s).
     sys.run(2000);
-    const double v0 = sys.particles().v[0].x;
+    const double v0 = sys.view().v[0].x;
     sys.run(8000);
-    const double a = (sys.particles().v[0].x - v0) / 0.016;
+    const double a = (sys.view().v[0].x - v0) / 0.016;
     // rolling without slip: (m + I/R^2) dv/dt = -mu_r R* F_n / R, F_n = m g, R* = R
     // -> dv/dt = -(5/7) mu_r g. 1e-3: the spring is fully mobilised, the contact sits at its
     // static overlap (measured agreement 1e-5)
@@ -62,11 +62,11 @@ TEST(Rolling, comesToRestWithoutOscillating)
     for (int k = 0; k < 200; ++k)
     {
         sys.run(50);
-        maxW = std::max(maxW, std::abs(sys.particles().omega[0].y));
+        maxW = std::max(maxW, std::abs(sys.view().omega[0].y));
     }
     // at rest: angular speed below 1e-3 of the initial 50 rad/s (no rocking about the contact)
     EXPECT_LT(maxW, 1e-3 * 50);
-    EXPECT_LT(std::abs(sys.particles().v[0].x), 1e-3 * 0.05);
+    EXPECT_LT(std::abs(sys.view().v[0].x), 1e-3 * 0.05);
 }
 
 TEST(Rolling, switchedOffKeepsRolling)
@@ -75,5 +75,5 @@ TEST(Rolling, switchedOffKeepsRolling)
     sys.run(10000);
     // no rolling resistance: rolling without slip is a free motion (1e-4: the sphere sits
     // in a slightly bouncing Hertz contact, tangential damping only)
-    EXPECT_NEAR(sys.particles().v[0].x / 0.05, 1, 1e-4);
+    EXPECT_NEAR(sys.view().v[0].x / 0.05, 1, 1e-4);
 }

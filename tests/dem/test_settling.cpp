@@ -36,7 +36,7 @@ TEST(Settling, pouredParticlesComeToRestInsideTheBox)
     }
     // the criterion: kinetic energy falls by a factor 1e6 from its peak
     EXPECT_LT(ke, 1e-6 * peak);
-    const auto& p = sys.particles();
+    const auto& p = sys.view();
     for (std::size_t i = 0; i < p.nOwned; ++i)
     {
         for (const auto& w : sys.planes())

@@ -128,8 +128,8 @@ TEST(Stability, thermalLimitAndExponentialIntegrator)
         p.radius = R;
         p.T = 300;
         sys.addParticle(p);
-        sys.particles().hS[0] = hS;
-        sys.particles().TFluid[0] = 400;
+        sys.coupling().hS[0] = hS;
+        sys.coupling().TFluid[0] = 400;
         if (std::string(integ) == "explicit")
         {
             EXPECT_THROW(sys.initialise(), InputError);
@@ -138,9 +138,9 @@ TEST(Stability, thermalLimitAndExponentialIntegrator)
         sys.initialise();
         sys.step();
         // exact exponential: T = Tf + (T0 - Tf) exp(-hS dt/(m c)) (round-off only)
-        EXPECT_NEAR(sys.particles().T[0], 400 - 100 * std::exp(-hS * 1e-5 / (m * c)), 1e-9);
+        EXPECT_NEAR(sys.view().T[0], 400 - 100 * std::exp(-hS * 1e-5 / (m * c)), 1e-9);
         // the fluid gave exactly what the particle gained (round-off only)
-        EXPECT_NEAR(sys.particles().fluidHeat[0], m * c * (sys.particles().T[0] - 300), 1e-9);
+        EXPECT_NEAR(sys.view().fluidHeat[0], m * c * (sys.view().T[0] - 300), 1e-9);
     }
 }
 
@@ -155,9 +155,9 @@ TEST(Stability, reassessAfterCouplingFieldsChange)
     p.radius = 1e-3;
     sys.addParticle(p);
     sys.initialise();
-    const double mc = sys.particles().mass[0] * 1000;
-    sys.particles().hS[0] = 0.5 * mc / 1e-5;                 // limit 2e-5 s: still fine
+    const double mc = sys.view().mass[0] * 1000;
+    sys.coupling().hS[0] = 0.5 * mc / 1e-5;                 // limit 2e-5 s: still fine
     EXPECT_NEAR(sys.reassessStability().thermalExplicit, 2e-5, 1e-17);   // m c / hS exactly
-    sys.particles().hS[0] = 10 * mc / 1e-5;                  // limit 1e-6 s < dt
+    sys.coupling().hS[0] = 10 * mc / 1e-5;                  // limit 1e-6 s < dt
     EXPECT_THROW(sys.reassessStability(), InputError);
 }

@@ -37,7 +37,7 @@ ImpactResult hit(bool mesh, Vec3 x, Vec3 v, double e, double mu)
         sys.initialise();
         ImpactResult r;
         bool touched = false;
-        auto& P = sys.particles();
+        const auto& P = sys.view();
         for (long k = 0; k < 1000000; ++k)
         {
             sys.step();
@@ -136,6 +136,6 @@ TEST(Walls, heatingOffByDefault)
     w.name = "floor";
     sys.addWall(w);
     runImpact(sys);
-    EXPECT_EQ(sys.particles().T[0], 300);          // exactly: no heat source at all
+    EXPECT_EQ(sys.view().T[0], 300);          // exactly: no heat source at all
     EXPECT_GT(sys.energy().dissipated, 0);         // although work was dissipated
 }

@@ -159,11 +159,11 @@ TEST(StabilityMap, exactDragStableFarBeyond)
     // the final speed itself, at 100x
     const double dt = 100 * dragLimit(c);
     System sys = dragScene(c, dt);
-    auto& p = sys.particles();
+    const auto& p = sys.view();
     sys.initialise();
     for (int k = 0; k < 60; ++k)
     {
-        p.beta[0] = dragBeta(c, std::abs(p.v[0].z));
+        sys.coupling().beta[0] = dragBeta(c, std::abs(p.v[0].z));
         sys.step();
     }
     EXPECT_NEAR(-p.v[0].z / vt, 1, 1e-9);

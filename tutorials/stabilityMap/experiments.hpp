@@ -135,7 +135,7 @@ inline Sample contactRun(const ContactCase& c, double dt, double phase)
     r.dt = dt;
     System sys = contactScene(c, dt, phase);
     sys.initialise();
-    const auto& p = sys.particles();
+    const auto& p = sys.view();
     const double ke0 = sys.energy().kinetic;
     auto overlap = [&]()
     {
@@ -222,9 +222,9 @@ inline System thermalScene(const ThermalCase& c, double dt, const std::string& i
     p.radius = c.R;
     p.T = c.T0;
     sys.addParticle(p);
-    auto& q = sys.particles();
-    q.hS[0] = q.mass[0] * c.cp / c.tau;
-    q.TFluid[0] = c.TFluid;
+    const System::CouplingFields hooks = sys.coupling();
+    hooks.hS[0] = sys.view().mass[0] * c.cp / c.tau;
+    hooks.TFluid[0] = c.TFluid;
     return sys;
 }
 
@@ -247,7 +247,7 @@ inline Sample thermalRun(const ThermalCase& c, double ratio, const std::string& 
     r.dt = ratio * limit;
     System sys = thermalScene(c, r.dt, integrator);
     sys.initialise();
-    const auto& p = sys.particles();
+    const auto& p = sys.view();
     const double tau = p.mass[0] * c.cp / p.hS[0];
     const double d0 = c.T0 - c.TFluid;
     const long n = std::max(40L, long(std::ceil(10 * tau / r.dt)));
@@ -295,7 +295,8 @@ inline double terminalSpeed(const DragCase& c)
     return v;
 }
 
-inline System dragScene(const DragCase& c, double dt)
+// The falling sphere at dt, starting with vertical velocity vz [m/s] (negative: down).
+inline System dragScene(const DragCase& c, double dt, double vz = 0.0)
 {
     MaterialTable mats;
     Material m;
@@ -311,6 +312,7 @@ inline System dragScene(const DragCase& c, double dt)
     System sys(mats, s);
     ParticleInit p;
     p.radius = 0.5 * c.d;
+    p.v = {0, 0, vz};
     sys.addParticle(p);
     return sys;
 }
@@ -319,11 +321,9 @@ inline System dragScene(const DragCase& c, double dt)
 // the run: beta grows with the slip).
 inline double dragLimit(const DragCase& c)
 {
-    System sys = dragScene(c, 1e-12);
-    auto& p = sys.particles();
     const double vt = terminalSpeed(c);
-    p.v[0] = {0, 0, -vt};
-    p.beta[0] = dragBeta(c, vt);
+    System sys = dragScene(c, 1e-12, -vt);
+    sys.coupling().beta[0] = dragBeta(c, vt);
     sys.initialise();
     return sys.stability().dragRelaxation;
 }
@@ -364,14 +364,14 @@ inline bool dragFall(const DragCase& c, double dt, bool explicitDrag, double v0,
                      const std::function<void(long, double)>& seen)
 {
     const double vt = terminalSpeed(c);
-    System sys = dragScene(c, dt);
-    auto& p = sys.particles();
-    p.v[0] = {0, 0, v0};
+    System sys = dragScene(c, dt, v0);
+    const auto& p = sys.view();
+    const System::CouplingFields hooks = sys.coupling();
     auto setDrag = [&]()
     {
         const double beta = dragBeta(c, std::abs(p.v[0].z));
-        if (explicitDrag) p.fExt[0] = {0, 0, -beta * p.v[0].z};
-        else { p.beta[0] = beta; p.uFluid[0] = {0, 0, 0}; }
+        if (explicitDrag) hooks.fExt[0] = {0, 0, -beta * p.v[0].z};
+        else { hooks.beta[0] = beta; hooks.uFluid[0] = {0, 0, 0}; }
     };
     setDrag();              // before initialise: the first half kick uses these forces
     sys.initialise();
