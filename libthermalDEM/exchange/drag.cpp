@@ -127,24 +127,5 @@ const Selector<DragFactory>& dragModels()
     return models;
 }
 
-double DiFelice(const DragInput& in, const DragCoeffs&) { return DiFelice(in); }
-double WenYu(const DragInput& in, const DragCoeffs&) { return WenYu(in); }
-double Gidaspow(const DragInput& in, const DragCoeffs&) { return Gidaspow(in); }
-
-const Selector<DragLaw>& dragLaws()
-{
-    static const Selector<DragLaw> laws(
-        "dragModel", {{"BrownLawler", &BrownLawler},
-                      {"DiFelice", static_cast<DragLaw>(&DiFelice)},
-                      {"WenYu", static_cast<DragLaw>(&WenYu)},
-                      {"Gidaspow", static_cast<DragLaw>(&Gidaspow)}});
-    return laws;
-}
-
-DragLaw selectDrag(const std::string& name)
-{
-    return dragLaws().select(name);
-}
-
 } // namespace exchange
 } // namespace thermalDEM

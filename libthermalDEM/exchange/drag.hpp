@@ -51,11 +51,6 @@ struct BrownLawlerCoeffs
     static const std::vector<CoefficientField<BrownLawlerCoeffs>>& fields();
 };
 
-// Old name, the coefficients handed to every law through DragLaw (only BrownLawler reads
-// them); the solver no longer uses it, the tests and equilibrium.hpp still do. New code:
-// dragModels().
-using DragCoeffs = BrownLawlerCoeffs;
-
 // Re_p = eps d |u_f - u_p| / nu_f [-] (seed eq. 8). Throws InputError on bad input.
 double particleReynolds(const DragInput& in);
 
@@ -120,16 +115,6 @@ using DragFactory = DragModel (*)(const CoefficientValues&);
 //   const auto& s = dragModels();
 //   DragModel beta = s.select(name)(s.read(name, {{"chi", 4.5}}));
 const Selector<DragFactory>& dragModels();
-
-// Old entry points, no longer used by the solver (the tests and equilibrium.hpp still use
-// them): the laws behind one signature with the shared DragCoeffs (read by BrownLawler
-// only), and their selector. New code: dragModels().
-using DragLaw = double (*)(const DragInput&, const DragCoeffs&);
-double DiFelice(const DragInput& in, const DragCoeffs&);
-double WenYu(const DragInput& in, const DragCoeffs&);
-double Gidaspow(const DragInput& in, const DragCoeffs&);
-const Selector<DragLaw>& dragLaws();
-DragLaw selectDrag(const std::string& name);
 
 } // namespace exchange
 } // namespace thermalDEM

@@ -31,26 +31,26 @@ double netWeight(const BedState& s)
 }
 
 // Drag on a particle at rest in a homogeneous bed, divided by the net weight [-]
-double dragRatio(DragLaw law, const DragCoeffs& c, const BedState& s, double U, double eps)
+double dragRatio(const DragModel& drag, const BedState& s, double U, double eps)
 {
     const double u = U / eps;  // interstitial velocity
     const DragInput in{s.d, eps, u, s.rhoF, s.muF / s.rhoF};
-    return law(in, c) * u / netWeight(s);
+    return drag(in) * u / netWeight(s);
 }
 
 } // namespace
 
-double bedBalanceResidual(DragLaw law, const DragCoeffs& c, const BedState& s, double U,
-                          double eps, BedBuoyancy b)
+double bedBalanceResidual(const DragModel& drag, const BedState& s, double U, double eps,
+                          BedBuoyancy b)
 {
     check("bedBalanceResidual", s);
     requirePositive("bedBalanceResidual", "superficialVelocity", U);
     requireVoidFraction("bedBalanceResidual", eps);
     const double target = b == BedBuoyancy::PressureGradient ? eps : 1.0;
-    return dragRatio(law, c, s, U, eps) - target;
+    return dragRatio(drag, s, U, eps) - target;
 }
 
-double equilibriumVoidFraction(DragLaw law, const DragCoeffs& c, const BedState& s, double U,
+double equilibriumVoidFraction(const DragModel& drag, const BedState& s, double U,
                                BedBuoyancy b)
 {
     const char* where = "equilibriumVoidFraction";
@@ -58,14 +58,14 @@ double equilibriumVoidFraction(DragLaw law, const DragCoeffs& c, const BedState&
     requirePositive(where, "superficialVelocity", U);
     // The drag ratio falls with eps faster than the target for every law here (eps^(1-chi)
     // with chi > 1 against eps^0 or eps^1), so the residual is decreasing in eps: one root.
-    if (bedBalanceResidual(law, c, s, U, 1.0, b) >= 0.0)
+    if (bedBalanceResidual(drag, s, U, 1.0, b) >= 0.0)
     {
         throw InputError(where, "superficialVelocity", str(U),
-                         "below the terminal velocity " + str(terminalVelocity(law, c, s))
+                         "below the terminal velocity " + str(terminalVelocity(drag, s))
                          + " m/s (at or above it the bed is carried away)");
     }
     double lo = 1e-6, hi = 1.0;
-    if (bedBalanceResidual(law, c, s, U, lo, b) <= 0.0)
+    if (bedBalanceResidual(drag, s, U, lo, b) <= 0.0)
     {
         throw InputError(where, "superficialVelocity", str(U),
                          "large enough for a bed with void fraction above 1e-6");
@@ -73,17 +73,17 @@ double equilibriumVoidFraction(DragLaw law, const DragCoeffs& c, const BedState&
     while (hi - lo > 1e-12)
     {
         const double mid = 0.5 * (lo + hi);
-        (bedBalanceResidual(law, c, s, U, mid, b) > 0.0 ? lo : hi) = mid;
+        (bedBalanceResidual(drag, s, U, mid, b) > 0.0 ? lo : hi) = mid;
     }
     return 0.5 * (lo + hi);
 }
 
-double terminalVelocity(DragLaw law, const DragCoeffs& c, const BedState& s)
+double terminalVelocity(const DragModel& drag, const BedState& s)
 {
     check("terminalVelocity", s);
     // drag ratio at eps = 1 rises monotonically with U; bracket then bisect
     double lo = 0.0, hi = 1e-3;
-    while (dragRatio(law, c, s, hi, 1.0) < 1.0)
+    while (dragRatio(drag, s, hi, 1.0) < 1.0)
     {
         lo = hi;
         hi *= 2.0;
@@ -91,7 +91,7 @@ double terminalVelocity(DragLaw law, const DragCoeffs& c, const BedState& s)
     while (hi - lo > 1e-14 * hi)
     {
         const double mid = 0.5 * (lo + hi);
-        (dragRatio(law, c, s, mid, 1.0) < 1.0 ? lo : hi) = mid;
+        (dragRatio(drag, s, mid, 1.0) < 1.0 ? lo : hi) = mid;
     }
     return 0.5 * (lo + hi);
 }

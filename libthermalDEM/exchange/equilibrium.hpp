@@ -17,6 +17,10 @@
 //
 // Which one the seed's chi = 4.75 was fitted with, the seed does not say; both are provided and
 // the docs (exchange/README.md) tabulate both.
+//
+// The drag law is a bound model of dragModels() (exchange/drag.hpp), e.g.
+//   const auto& m = dragModels();
+//   equilibriumVoidFraction(m.select("BrownLawler")(m.read("BrownLawler", {})), bed, U);
 #pragma once
 
 #include "thermalDEM/exchange/drag.hpp"
@@ -37,19 +41,19 @@ struct BedState
 
 // Residual of the balance above at void fraction eps, divided by (rho_p - rho_f) V g [-]:
 //     drag / ((rho_p - rho_f) V g) - (1 or eps). Zero at equilibrium.
-double bedBalanceResidual(DragLaw law, const DragCoeffs& c, const BedState& s, double U,
-                          double eps, BedBuoyancy b = BedBuoyancy::PressureGradient);
+double bedBalanceResidual(const DragModel& drag, const BedState& s, double U, double eps,
+                          BedBuoyancy b = BedBuoyancy::PressureGradient);
 
 // eps in (0, 1) at which the balance holds for superficial velocity U [m/s], by bisection to
 // 1e-12 in eps. Throws InputError if U is at or above the terminal velocity (no bed: eps would
 // be >= 1). Below U_mf the value is what a homogeneous bed would need; a real bed stays packed.
-double equilibriumVoidFraction(DragLaw law, const DragCoeffs& c, const BedState& s, double U,
+double equilibriumVoidFraction(const DragModel& drag, const BedState& s, double U,
                                BedBuoyancy b = BedBuoyancy::PressureGradient);
 
 // Terminal velocity [m/s] of one particle in still unbounded fluid (eps = 1, drag + Archimedes
 // balance weight), by bisection on the drag law. For the seed's particles with BrownLawler:
 // 0.2272 m/s (reference data sec. 3).
-double terminalVelocity(DragLaw law, const DragCoeffs& c, const BedState& s);
+double terminalVelocity(const DragModel& drag, const BedState& s);
 
 // Archimedes number Ar = rho_f (rho_p - rho_f) g d^3 / mu_f^2 [-]
 double archimedesNumber(const BedState& s);

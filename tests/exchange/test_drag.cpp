@@ -1,15 +1,19 @@
 // Drag laws: C_D of Brown & Lawler against independently computed values, beta consistency,
 // terminal velocity of the seed's aluminium sphere by integrating its equation of motion,
 // selection by name and bad input.
+#include "dragModel.hpp"
+
 #include "thermalDEM/exchange/drag.hpp"
 #include "thermalDEM/exchange/particleForces.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 using namespace thermalDEM;
 using namespace thermalDEM::exchange;
+using thermalDEM::test::dragModel;
 
 namespace {
 
@@ -121,15 +125,20 @@ TEST(BrownLawler, terminalVelocityByIntegration)
                 -v * d / nuF, brownLawlerCD(-v * d / nuF));
 }
 
+// The model selected by a name is that law: the same beta, exactly, at a dense and a dilute
+// state (a bound model is a std::function, so its identity cannot be compared).
 TEST(DragSelection, byNameAndUnknownName)
 {
-    EXPECT_EQ(selectDrag("BrownLawler"), &BrownLawler);
-    EXPECT_EQ(selectDrag("DiFelice"), static_cast<DragLaw>(&DiFelice));
-    EXPECT_EQ(selectDrag("WenYu"), static_cast<DragLaw>(&WenYu));
-    EXPECT_EQ(selectDrag(defaultDragModel), &BrownLawler);  // the seed's law by default
+    for (const DragInput& in : {DragInput{d, 0.45, 0.02, rhoF, nuF}, DragInput{d, 0.9, 0.2, rhoF, nuF}})
+    {
+        EXPECT_EQ(dragModel("BrownLawler")(in), BrownLawler(in));
+        EXPECT_EQ(dragModel("DiFelice")(in), DiFelice(in));
+        EXPECT_EQ(dragModel("WenYu")(in), WenYu(in));
+        EXPECT_EQ(dragModel(defaultDragModel)(in), BrownLawler(in));  // the seed's law by default
+    }
     try
     {
-        selectDrag("Ergun");
+        dragModels().select("Ergun");
         FAIL() << "unknown drag law accepted";
     }
     catch (const InputError& e)
@@ -144,11 +153,12 @@ namespace {
 
 void expectInputError(const DragInput& in, const std::string& keyword, const std::string& value)
 {
-    for (DragLaw law : {&BrownLawler, &DiFelice, &WenYu})
+    for (const char* name : {"BrownLawler", "DiFelice", "WenYu"})
     {
+        const DragModel law = dragModel(name);
         try
         {
-            law(in, DragCoeffs());
+            law(in);
             ADD_FAILURE() << "bad " << keyword << " accepted";
         }
         catch (const InputError& e)
@@ -205,7 +215,7 @@ TEST(DragSelection, modelsBindTheirOwnCoefficients)
 {
     const DragInput in{2e-3, 0.6, 0.05, 1000.0, 1e-6};
     const auto& s = dragModels();
-    EXPECT_EQ(s.names(), dragLaws().names());
+    EXPECT_EQ(s.names(), "(BrownLawler DiFelice Gidaspow WenYu)");
     ASSERT_EQ(s.coefficients("BrownLawler").size(), 1u);
     EXPECT_EQ(s.coefficients("BrownLawler")[0].name, "chi");
     EXPECT_EQ(s.coefficients("BrownLawler")[0].defaultValue, 4.75);
@@ -215,10 +225,12 @@ TEST(DragSelection, modelsBindTheirOwnCoefficients)
     const DragModel chi4 = s.select("BrownLawler")(s.read("BrownLawler", {{"chi", 4.0}}));
     EXPECT_EQ(chi4(in), BrownLawler(in, {4.0}));
     EXPECT_NE(chi4(in), byDefault(in));
-    for (const char* name : {"DiFelice", "WenYu", "Gidaspow"})
+    using Law = double (*)(const DragInput&);
+    for (const auto& [name, law] : {std::pair<const char*, Law>{"DiFelice", &DiFelice},
+                                    {"WenYu", &WenYu}, {"Gidaspow", &Gidaspow}})
     {
         const DragModel m = s.select(name)(s.read(name, {}));
-        EXPECT_EQ(m(in), dragLaws().select(name)(in, DragCoeffs())) << name;
+        EXPECT_EQ(m(in), law(in)) << name;
         EXPECT_THROW(s.read(name, {{"chi", 4.0}}), InputError) << name;  // not its coefficient
     }
     EXPECT_THROW(s.select("brownLawler"), InputError);

@@ -1,6 +1,8 @@
 // Homogeneous bed equilibrium of the seed's particles: balance residual, monotonicity, the
 // classic numbers of the reference file (Ar, U_mf, U_t, Richardson-Zaki n), and the table of
 // the docs (printed; exchange/README.md holds the printed values).
+#include "dragModel.hpp"
+
 #include "thermalDEM/exchange/equilibrium.hpp"
 
 #include "thermalDEM/common/error.hpp"
@@ -12,12 +14,16 @@
 
 using namespace thermalDEM;
 using namespace thermalDEM::exchange;
+using thermalDEM::test::dragModel;
 
 namespace {
 
 // Seed Table 1: aluminium d = 1.5 mm, 2700 kg/m3; water 1000 kg/m3, 1e-3 Pa s; g = 9.81
 const BedState seed{1.5e-3, 2700.0, 1000.0, 1e-3, 9.81};
 const double velocities[] = {0.08, 0.12, 0.16, 0.187};
+// The seed's law with its chi = 4.75, and the three laws the table compares.
+const DragModel brownLawler = dragModel("BrownLawler");
+const DragModel laws[] = {brownLawler, dragModel("DiFelice"), dragModel("WenYu")};
 
 } // namespace
 
@@ -26,7 +32,7 @@ TEST(BedEquilibrium, referenceNumbers)
     // reference data sec. 3, printed to the digits shown: half a unit in the last one
     EXPECT_NEAR(archimedesNumber(seed), 56285.0, 0.5);
     EXPECT_NEAR(wenYuMinimumFluidisationVelocity(seed), 0.0166, 0.5e-4);
-    const double Ut = terminalVelocity(&BrownLawler, DragCoeffs(), seed);
+    const double Ut = terminalVelocity(brownLawler, seed);
     EXPECT_NEAR(Ut, 0.2272, 0.5e-4);
     const double Ret = seed.rhoF * Ut * seed.d / seed.muF;
     EXPECT_NEAR(Ret, 340.8, 0.05);
@@ -40,14 +46,14 @@ TEST(BedEquilibrium, balanceHoldsAndVoidageRisesWithVelocity)
 {
     for (BedBuoyancy b : {BedBuoyancy::Archimedes, BedBuoyancy::PressureGradient})
     {
-        for (DragLaw law : {&BrownLawler, &DiFelice, &WenYu})
+        for (const DragModel& law : laws)
         {
             double previous = 0.0;
             for (double U : velocities)
             {
-                const double eps = equilibriumVoidFraction(law, DragCoeffs(), seed, U, b);
+                const double eps = equilibriumVoidFraction(law, seed, U, b);
                 // the bisection stops at 1e-12 in eps; the residual's slope is O(10): 1e-9
-                EXPECT_NEAR(bedBalanceResidual(law, DragCoeffs(), seed, U, eps, b), 0.0, 1e-9);
+                EXPECT_NEAR(bedBalanceResidual(law, seed, U, eps, b), 0.0, 1e-9);
                 // a fluidised bed (U_mf = 0.0166 < U < U_t = 0.2272) lies between random close
                 // packing and an empty column
                 EXPECT_GT(eps, 0.4);
@@ -66,9 +72,9 @@ TEST(BedEquilibrium, pressureGradientBuoyancyExpandsTheBedMore)
     // (the fraction 1 - eps), so less drag is needed and the bed sits at a larger eps
     for (double U : velocities)
     {
-        EXPECT_GT(equilibriumVoidFraction(&BrownLawler, DragCoeffs(), seed, U,
+        EXPECT_GT(equilibriumVoidFraction(brownLawler, seed, U,
                                           BedBuoyancy::PressureGradient),
-                  equilibriumVoidFraction(&BrownLawler, DragCoeffs(), seed, U,
+                  equilibriumVoidFraction(brownLawler, seed, U,
                                           BedBuoyancy::Archimedes));
     }
 }
@@ -76,10 +82,10 @@ TEST(BedEquilibrium, pressureGradientBuoyancyExpandsTheBedMore)
 TEST(BedEquilibrium, badInput)
 {
     // at the terminal velocity there is no bed
-    EXPECT_THROW(equilibriumVoidFraction(&BrownLawler, DragCoeffs(), seed, 0.25), InputError);
+    EXPECT_THROW(equilibriumVoidFraction(brownLawler, seed, 0.25), InputError);
     try
     {
-        equilibriumVoidFraction(&BrownLawler, DragCoeffs(), {1.5e-3, 900.0, 1000.0, 1e-3}, 0.1);
+        equilibriumVoidFraction(brownLawler, {1.5e-3, 900.0, 1000.0, 1e-3}, 0.1);
         FAIL() << "a floating particle accepted";
     }
     catch (const InputError& e)
@@ -87,7 +93,7 @@ TEST(BedEquilibrium, badInput)
         EXPECT_EQ(e.keyword(), "rhoParticle");
         EXPECT_EQ(e.value(), "900");
     }
-    EXPECT_THROW(equilibriumVoidFraction(&BrownLawler, DragCoeffs(), seed, -0.1), InputError);
+    EXPECT_THROW(equilibriumVoidFraction(brownLawler, seed, -0.1), InputError);
     EXPECT_THROW(richardsonZakiVoidFraction(0.3, 0.2272, 2.48), InputError);
 }
 
@@ -95,7 +101,7 @@ TEST(BedEquilibrium, badInput)
 // buoyancy treatments, beside Richardson-Zaki (d/D -> 0, n from Re_t of BrownLawler).
 TEST(BedEquilibrium, printTable)
 {
-    const double Ut = terminalVelocity(&BrownLawler, DragCoeffs(), seed);
+    const double Ut = terminalVelocity(brownLawler, seed);
     const double n = richardsonZakiExponent(seed.rhoF * Ut * seed.d / seed.muF);
     std::printf("U_t = %.4f m/s, n = %.3f, U_mf(Wen-Yu) = %.4f m/s\n", Ut, n,
                 wenYuMinimumFluidisationVelocity(seed));
@@ -104,11 +110,11 @@ TEST(BedEquilibrium, printTable)
     for (double U : velocities)
     {
         std::printf("| %.3f |", U);
-        for (DragLaw law : {&BrownLawler, &DiFelice, &WenYu})
+        for (const DragModel& law : laws)
         {
             for (BedBuoyancy b : {BedBuoyancy::PressureGradient, BedBuoyancy::Archimedes})
             {
-                std::printf(" %.4f |", equilibriumVoidFraction(law, DragCoeffs(), seed, U, b));
+                std::printf(" %.4f |", equilibriumVoidFraction(law, seed, U, b));
             }
         }
         const double rz = richardsonZakiVoidFraction(U, Ut, n);
@@ -134,10 +140,10 @@ TEST(BedEquilibrium, closedFormOfTheSeedsDrag)
         const double Re = seed.rhoF * U * seed.d / seed.muF;
         const double CD = 24.0 / Re * (1.0 + 0.150 * std::pow(Re, 0.681)) + 0.407 / (1.0 + 8710.0 / Re);
         const double rhs = 3.0 * CD * seed.rhoF * U * U / (4.0 * (seed.rhoP - seed.rhoF) * seed.d * seed.g);
-        EXPECT_NEAR(equilibriumVoidFraction(&BrownLawler, DragCoeffs(), seed, U,
+        EXPECT_NEAR(equilibriumVoidFraction(brownLawler, seed, U,
                                             BedBuoyancy::PressureGradient),
                     std::pow(rhs, 1.0 / (chi + 1.0)), 1e-9) << "U " << U;
-        EXPECT_NEAR(equilibriumVoidFraction(&BrownLawler, DragCoeffs(), seed, U,
+        EXPECT_NEAR(equilibriumVoidFraction(brownLawler, seed, U,
                                             BedBuoyancy::Archimedes),
                     std::pow(rhs, 1.0 / chi), 1e-9) << "U " << U;
     }
@@ -149,16 +155,16 @@ TEST(BedEquilibrium, closedFormOfTheSeedsDrag)
 // 0.1 of it; a void fraction off by a factor (or a sign in a law's exponent) leaves that band.
 TEST(BedEquilibrium, withinRichardsonZakiBand)
 {
-    const double Ut = terminalVelocity(&BrownLawler, DragCoeffs(), seed);
+    const double Ut = terminalVelocity(brownLawler, seed);
     const double n = richardsonZakiExponent(seed.rhoF * Ut * seed.d / seed.muF);
     for (double U : velocities)
     {
         const double rz = richardsonZakiVoidFraction(U, Ut, n);
-        for (DragLaw law : {&BrownLawler, &DiFelice, &WenYu})
+        for (const DragModel& law : laws)
         {
             for (BedBuoyancy b : {BedBuoyancy::PressureGradient, BedBuoyancy::Archimedes})
             {
-                EXPECT_NEAR(equilibriumVoidFraction(law, DragCoeffs(), seed, U, b), rz, 0.1)
+                EXPECT_NEAR(equilibriumVoidFraction(law, seed, U, b), rz, 0.1)
                     << "U " << U;
             }
         }

@@ -3,6 +3,8 @@
 // tabulate it, Di Felice's (1994) voidage function, Ergun's (1952) packed-bed pressure drop,
 // the conduction limit Nu = 2 and the reference values of Gunn, Ranz-Marshall and the wall
 // Nusselt number. Sources: docs/references.md.
+#include "dragModel.hpp"
+
 #include "thermalDEM/exchange/convection.hpp"
 #include "thermalDEM/exchange/drag.hpp"
 #include "thermalDEM/exchange/wallConvection.hpp"
@@ -12,6 +14,7 @@
 #include <cmath>
 
 using namespace thermalDEM::exchange;
+using thermalDEM::test::dragModel;
 
 namespace {
 
@@ -36,8 +39,9 @@ double slipFor(double Re, double eps)
     return Re * nuF / (eps * d);
 }
 
-const DragLaw laws[] = {&BrownLawler, &DiFelice, &WenYu, &Gidaspow};
 const char* lawNames[] = {"BrownLawler", "DiFelice", "WenYu", "Gidaspow"};
+const DragModel laws[] = {dragModel(lawNames[0]), dragModel(lawNames[1]), dragModel(lawNames[2]),
+                          dragModel(lawNames[3])};
 
 } // namespace
 
@@ -83,7 +87,7 @@ TEST(PublishedDrag, voidageFunctionAtFixedSuperficialSlip)
     {
         const DragInput single{d, 1.0, slipFor(Re, 1.0), rhoF, nuF};
         const DragInput bed{d, eps, slipFor(Re, eps), rhoF, nuF};
-        auto force = [](DragLaw law, const DragInput& in) { return law(in, DragCoeffs()) * in.slip; };
+        auto force = [](const DragModel& law, const DragInput& in) { return law(in) * in.slip; };
         const double chi[] = {4.75, diFeliceChi(Re), 3.65};
         for (int k = 0; k < 3; ++k)
         {
