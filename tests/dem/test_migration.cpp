@@ -1,59 +1,15 @@
 // Migration: a particle taken out and put back mid-contact (as it would move from one owner to
 // another) carries its contact history, so the run continues exactly as without migration.
-#include "impact.hpp"
+#include "pyramid.hpp"
 
 #include <gtest/gtest.h>
 
 using namespace thermalDEM;
 using namespace thermalDEM::test;
 
-namespace {
-
-// glass with rolling friction, gravity, no particles and no walls yet
-System glassSystem()
-{
-    MaterialTable mats;
-    Material m = material("glass", 1e7, 0.3, 2500, 0.3, 0.5);
-    m.muRoll = 0.05;
-    mats.add(m);
-    DEMSettings s = quietSettings(2e-6);
-    s.gravity = {0, 0, -9.81};
-    return System(mats, s);
-}
-
-void addFloor(System& sys)
-{
-    PlaneWall w;
-    w.name = "floor";
-    sys.addWall(w);
-}
-
-System scene()
-{
-    System sys = glassSystem();
-    ParticleInit a, b, c;
-    a.radius = b.radius = c.radius = 1e-3;
-    // a pyramid: b sits in the groove between a and c, which rest on the floor; the three
-    // start moving so that the tangential springs are loaded
-    a.x = {-1.0005e-3, 0, 0.9995e-3};
-    c.x = {1.0005e-3, 0, 0.9995e-3};
-    b.x = {0, 0, 0.9995e-3 + 1.7315e-3};
-    a.v = {-0.01, 0.003, 0};
-    b.v = {0.002, -0.004, -0.01};
-    c.omega = {0, 5, 1};
-    sys.addParticle(a);
-    sys.addParticle(b);
-    sys.addParticle(c);
-    addFloor(sys);
-    sys.initialise();
-    return sys;
-}
-
-} // namespace
-
 TEST(Migration, extractAndInsertMidContactChangesNothing)
 {
-    System ref = scene(), mig = scene();
+    System ref = pyramid(), mig = pyramid();
     const long total = 6000;
     long half = 0;
     // advance both to a moment with both pair contacts closed (b on a and c; all on the floor)
@@ -88,7 +44,7 @@ TEST(Migration, extractAndInsertMidContactChangesNothing)
 // Without the history the trajectory would differ: the test above can fail.
 TEST(Migration, losingTheHistoryIsVisible)
 {
-    System ref = scene(), mig = scene();
+    System ref = pyramid(), mig = pyramid();
     long half = 0;
     while (half < 1000 || mig.neighbours().touching() < 2)
     {
@@ -112,7 +68,7 @@ TEST(Migration, losingTheHistoryIsVisible)
 // last forces) plus contactHistory() continues like the original run.
 TEST(Migration, restartFromSavedStateAndHistory)
 {
-    System ref = scene();
+    System ref = pyramid();
     long k = 0;
     while (k < 1000 || ref.neighbours().touching() < 2)
     {

@@ -1,6 +1,6 @@
 // The narrow API of System for the coupling and for a domain-decomposed caller: each call
 // does what the direct edit of the particle arrays it replaces did.
-#include "impact.hpp"
+#include "pyramid.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,39 +8,6 @@ using namespace thermalDEM;
 using namespace thermalDEM::test;
 
 namespace {
-
-System glassSystem()
-{
-    MaterialTable mats;
-    Material m = material("glass", 1e7, 0.3, 2500, 0.3, 0.5);
-    m.muRoll = 0.05;
-    mats.add(m);
-    DEMSettings s = quietSettings(2e-6);
-    s.gravity = {0, 0, -9.81};
-    return System(mats, s);
-}
-
-// The pyramid of test_migration.cpp: three particles, two pair contacts and a floor.
-System pyramid()
-{
-    System sys = glassSystem();
-    ParticleInit a, b, c;
-    a.radius = b.radius = c.radius = 1e-3;
-    a.x = {-1.0005e-3, 0, 0.9995e-3};
-    c.x = {1.0005e-3, 0, 0.9995e-3};
-    b.x = {0, 0, 0.9995e-3 + 1.7315e-3};
-    a.v = {-0.01, 0.003, 0};
-    b.v = {0.002, -0.004, -0.01};
-    c.omega = {0, 5, 1};
-    sys.addParticle(a);
-    sys.addParticle(b);
-    sys.addParticle(c);
-    PlaneWall w;
-    w.name = "floor";
-    sys.addWall(w);
-    sys.initialise();
-    return sys;
-}
 
 // Step both until both pair contacts are closed; returns the steps made.
 long closePyramid(System& ref, System& other)
