@@ -1,59 +1,15 @@
 // Migration: a particle taken out and put back mid-contact (as it would move from one owner to
 // another) carries its contact history, so the run continues exactly as without migration.
-#include "impact.hpp"
+#include "pyramid.hpp"
 
 #include <gtest/gtest.h>
 
 using namespace thermalDEM;
 using namespace thermalDEM::test;
 
-namespace {
-
-// glass with rolling friction, gravity, no particles and no walls yet
-System glassSystem()
-{
-    MaterialTable mats;
-    Material m = material("glass", 1e7, 0.3, 2500, 0.3, 0.5);
-    m.muRoll = 0.05;
-    mats.add(m);
-    DEMSettings s = quietSettings(2e-6);
-    s.gravity = {0, 0, -9.81};
-    return System(mats, s);
-}
-
-void addFloor(System& sys)
-{
-    PlaneWall w;
-    w.name = "floor";
-    sys.addWall(w);
-}
-
-System scene()
-{
-    System sys = glassSystem();
-    ParticleInit a, b, c;
-    a.radius = b.radius = c.radius = 1e-3;
-    // a pyramid: b sits in the groove between a and c, which rest on the floor; the three
-    // start moving so that the tangential springs are loaded
-    a.x = {-1.0005e-3, 0, 0.9995e-3};
-    c.x = {1.0005e-3, 0, 0.9995e-3};
-    b.x = {0, 0, 0.9995e-3 + 1.7315e-3};
-    a.v = {-0.01, 0.003, 0};
-    b.v = {0.002, -0.004, -0.01};
-    c.omega = {0, 5, 1};
-    sys.addParticle(a);
-    sys.addParticle(b);
-    sys.addParticle(c);
-    addFloor(sys);
-    sys.initialise();
-    return sys;
-}
-
-} // namespace
-
 TEST(Migration, extractAndInsertMidContactChangesNothing)
 {
-    System ref = scene(), mig = scene();
+    System ref = pyramid(), mig = pyramid();
     const long total = 6000;
     long half = 0;
     // advance both to a moment with both pair contacts closed (b on a and c; all on the floor)
@@ -66,14 +22,14 @@ TEST(Migration, extractAndInsertMidContactChangesNothing)
     const ParticleRecord r = mig.extractParticle(std::size_t(mig.indexOf(0)));
     EXPECT_FALSE(r.ownPairs.empty() && r.heldByPartners.empty());
     EXPECT_FALSE(r.walls.empty());
-    EXPECT_EQ(mig.particles().size(), 2u);
+    EXPECT_EQ(mig.view().size(), 2u);
     mig.insertParticle(r);
     ref.run(total - half);
     mig.run(total - half);
     for (std::int64_t g = 0; g < 3; ++g)
     {
-        const auto& P = ref.particles();
-        const auto& Q = mig.particles();
+        const auto& P = ref.view();
+        const auto& Q = mig.view();
         const long i = ref.indexOf(g), k = mig.indexOf(g);
         // the moved particle is stored last, so forces are summed in another order: round-off
         // differences only (measured 1e-14 relative, bound 1e-10); losing the history instead
@@ -88,7 +44,7 @@ TEST(Migration, extractAndInsertMidContactChangesNothing)
 // Without the history the trajectory would differ: the test above can fail.
 TEST(Migration, losingTheHistoryIsVisible)
 {
-    System ref = scene(), mig = scene();
+    System ref = pyramid(), mig = pyramid();
     long half = 0;
     while (half < 1000 || mig.neighbours().touching() < 2)
     {
@@ -104,15 +60,15 @@ TEST(Migration, losingTheHistoryIsVisible)
     ref.run(2000);
     mig.run(2000);
     const long i = ref.indexOf(0), k = mig.indexOf(0);
-    EXPECT_GT(std::abs(ref.particles().v[i].x - mig.particles().v[k].x),
-              1e-3 * std::abs(ref.particles().v[i].x));
+    EXPECT_GT(std::abs(ref.view().v[i].x - mig.view().v[k].x),
+              1e-3 * std::abs(ref.view().v[i].x));
 }
 
 // Restart: a new System built from a saved state (positions, velocities, spins, temperatures,
 // last forces) plus contactHistory() continues like the original run.
 TEST(Migration, restartFromSavedStateAndHistory)
 {
-    System ref = scene();
+    System ref = pyramid();
     long k = 0;
     while (k < 1000 || ref.neighbours().touching() < 2)
     {
@@ -121,7 +77,7 @@ TEST(Migration, restartFromSavedStateAndHistory)
     }
     const auto history = ref.contactHistory();
     EXPECT_GE(history.size(), 4u);      // two pairs and at least two floor contacts
-    const Particles saved = ref.particles();
+    const Particles saved = ref.view();
 
     System fresh = [&]()
     {
@@ -141,19 +97,18 @@ TEST(Migration, restartFromSavedStateAndHistory)
         return sys;
     }();
     fresh.initialise();
-    auto& P = fresh.particles();
-    for (std::size_t i = 0; i < P.nOwned; ++i)
-    {
-        P.f[i] = saved.f[i];            // velocity Verlet starts from the last step's forces
-        P.torque[i] = saved.torque[i];
-    }
+    const auto& P = fresh.view();
+    // velocity Verlet starts from the last step's forces (heat rates: fresh's own, as before)
+    fresh.restoreLastForces({saved.f.begin(), saved.f.begin() + saved.nOwned},
+                            {saved.torque.begin(), saved.torque.begin() + saved.nOwned},
+                            {P.Q.begin(), P.Q.begin() + P.nOwned});
     EXPECT_EQ(fresh.restoreContactHistory(history), history.size());
     ref.run(2000);
     fresh.run(2000);
     for (std::int64_t g = 0; g < 3; ++g)
     {
         const long i = ref.indexOf(g), j = fresh.indexOf(g);
-        const auto& A = ref.particles();
+        const auto& A = ref.view();
         // same particles in the same order, same history: the same arithmetic up to round-off
         // (bound as in the migration test; losingTheHistoryIsVisible shows what is at stake)
         EXPECT_NEAR(A.v[i].x, P.v[j].x, 1e-10 * (std::abs(A.v[i].x) + 1e-3)) << "gid " << g;
