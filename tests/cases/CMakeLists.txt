@@ -45,6 +45,9 @@ thermalDEM_add_case_test(restart COMMAND ${cases}/restart.sh ${work}/restart)
 # ... and decomposed on 2 ranks, restarted from the processor directories
 thermalDEM_add_case_test(restart.parallel PROCS 2
     COMMAND ${cases}/restart.sh ${work}/restart.parallel parallel)
+# ... and with one rank holding no particle (no positions file of its own)
+thermalDEM_add_case_test(restart.emptyRank PROCS 2
+    COMMAND ${cases}/restartEmptyRank.sh ${work}/restart.emptyRank)
 
 # verification tutorials, run in a scratch copy
 foreach(tutorial singleParticleHeating packedBedSchumann contactConduction)

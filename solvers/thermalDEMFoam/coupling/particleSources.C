@@ -47,6 +47,10 @@ particleSet readCloud
     s.x.setSize(c.size());
     label i = 0;
     for (const passiveParticle& pp : c) s.x[i++] = pp.position();
+    if (c.size() == 0 && !isFile(cloudDir/"U"))
+    {
+        return s;       // no particle on this rank (the cloud above is built on every rank)
+    }
     auto read = [&](const word& name)
     {
         return IOobject(name, mesh.time().timeName(), c, IOobject::MUST_READ, IOobject::NO_WRITE);
@@ -276,7 +280,13 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
     particleSet s;
     const fileName cloudDir =
         mesh.time().path()/mesh.time().timeName()/cloud::prefix/cloudName;
-    if (isFile(cloudDir/"positions") || isFile(cloudDir/"coordinates"))
+    // A restart when any rank's cloud was written: a rank whose subdomain held no particle
+    // has no positions file of its own (or no lagrangian folder at all, from decomposePar),
+    // and every rank must take the same branch, since the others read collectively.
+    const bool written =
+        isFile(cloudDir/"positions") || isFile(cloudDir/"coordinates")
+     || isFile(cloudDir/"position");
+    if (returnReduce(written, orOp<bool>()))
     {
         s = readCloud(mesh, cloudName, cloudDir, restart);
     }
