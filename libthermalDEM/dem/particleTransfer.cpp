@@ -18,17 +18,25 @@ std::uint64_t spreadBits(std::uint64_t v)
 }
 }
 
+ParticleInit initOf(const Particles& p, std::size_t i)
+{
+    ParticleInit q;
+    q.gid = p.gid[i];
+    q.x = p.x[i];
+    q.v = p.v[i];
+    q.omega = p.omega[i];
+    q.radius = p.radius[i];
+    q.T = p.T[i];
+    q.material = p.material[i];
+    return q;
+}
+
+
 ParticleRecord recordOf(const Particles& p, std::size_t i, const NeighbourList& nl,
                         const WallContacts& walls)
 {
     ParticleRecord r;
-    r.init.gid = p.gid[i];
-    r.init.x = p.x[i];
-    r.init.v = p.v[i];
-    r.init.omega = p.omega[i];
-    r.init.radius = p.radius[i];
-    r.init.T = p.T[i];
-    r.init.material = p.material[i];
+    r.init = initOf(p, i);
     r.f = p.f[i];
     r.torque = p.torque[i];
     r.Q = p.Q[i];

@@ -27,6 +27,9 @@ struct ParticleRecord
     std::vector<Wall> walls;
 };
 
+// Particle i as it would be given to System::addParticle (state, size, material, gid).
+ParticleInit initOf(const Particles& p, std::size_t i);
+
 // The record of particle i (the lists may be empty: before the first build).
 ParticleRecord recordOf(const Particles& p, std::size_t i, const NeighbourList& nl,
                         const WallContacts& walls);

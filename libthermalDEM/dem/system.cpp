@@ -239,13 +239,7 @@ bool System::restoreGhostHistory(std::int64_t gid, const std::vector<HistoryReco
     while (g < p_.size() && p_.gid[g] != gid) ++g;
     if (g == p_.size()) return false;
     ParticleRecord r;
-    r.init.gid = gid;
-    r.init.x = p_.x[g];
-    r.init.v = p_.v[g];
-    r.init.omega = p_.omega[g];
-    r.init.radius = p_.radius[g];
-    r.init.T = p_.T[g];
-    r.init.material = p_.material[g];
+    r.init = initOf(p_, g);
     r.ownPairs = pairs;
     // out of the arrays without a list build, so that the pairs its partners hold for it
     // are carried over by gid when it is put back
