@@ -204,17 +204,23 @@ struct ThermalCase
     double T0 = 300, TFluid = 400;             // [K]
 };
 
-inline System thermalScene(const ThermalCase& c, double dt, const std::string& integrator)
+// The scenes' one material: glass of density rho [kg/m3] and heat capacity cp [J/(kg K)].
+inline Material glass(double rho, double cp)
 {
-    MaterialTable mats;
     Material m;
     m.name = "glass";
     m.E = 6.3e10;
     m.nu = 0.25;
-    m.rho = c.rho;
+    m.rho = rho;
     m.lambda = 1;
-    m.cp = c.cp;
-    mats.add(m);
+    m.cp = cp;
+    return m;
+}
+
+inline System thermalScene(const ThermalCase& c, double dt, const std::string& integrator)
+{
+    MaterialTable mats;
+    mats.add(glass(c.rho, c.cp));
     DEMSettings s = quiet(dt);
     s.temperatureIntegrator = integrator;
     System sys(mats, s);
@@ -299,14 +305,7 @@ inline double terminalSpeed(const DragCase& c)
 inline System dragScene(const DragCase& c, double dt, double vz = 0.0)
 {
     MaterialTable mats;
-    Material m;
-    m.name = "glass";
-    m.E = 6.3e10;
-    m.nu = 0.25;
-    m.rho = c.rho;
-    m.lambda = 1;
-    m.cp = 840;
-    mats.add(m);
+    mats.add(glass(c.rho, 840));
     DEMSettings s = quiet(dt);
     s.gravity = {0, 0, -c.g};
     System sys(mats, s);
