@@ -11,7 +11,8 @@ namespace thermalDEM {
 
 struct DEMSettings
 {
-    double dt = 0;                          // DEM time step [s]
+    double dt = 0;                          // DEM time step [s]; 0: the advisor's limit
+                                            // (StabilityReport::dtLimit, set by initialise())
     Vec3 gravity{0, 0, -9.81};              // [m/s2]
     double skin = 0;                        // Verlet skin [m]; 0: 0.1 * largest radius
     bool rollingFriction = true;            // EPSD rolling torque where muRoll > 0
@@ -23,7 +24,7 @@ struct DEMSettings
     // Stability
     double maxImpactSpeed = 0;              // [m/s]; 0: estimated from gravity, size, uFluid
     double rayleighFraction = 0.3;          // dt <= this * Rayleigh time
-    double contactSteps = 20;               // dt <= Hertz contact time / this
+    double contactSteps = 20;               // dt <= Hertz contact time / this, else refused
     bool allowUnstableTimeStep = false;     // opt-out: only log the violation
     double energyGainTolerance = 0.02;      // contact released faster than e * approach * (1+tol)
     // Input checks

@@ -17,6 +17,30 @@ double rayleighTimeStep(double R, double rho, double E, double nu)
     return pi * R * std::sqrt(rho / G) / (0.1631 * nu + 0.8766);
 }
 
+double restitutionContactSteps(double e)
+{
+    if (!(e > 0 && e <= 1))
+        throw InputError("restitution contact steps", "e", str(e), "0 < e <= 1");
+    // (e, steps): the measured first failure of |e_real - e| <= 1e-3 (worst of pair and wall,
+    // 8 touch phases, scanned from small steps up on a 2^(1/8) grid and bisected), x 1.1.
+    // Measured: e 1: 13.1, 0.97: 16.5, 0.95: 23.1, 0.9: 33.7, 0.8: 49.2, 0.7: 85.8, 0.6: 119.3,
+    // 0.5: 161.5, 0.4: 204.0, 0.3: 244.4, 0.2: 272.9, 0.1: 264.7, 0.05: 220.8, 0.02: 153.9.
+    static const double node[][2] = {{0.2, 301}, {0.3, 269}, {0.4, 225}, {0.5, 178},
+                                     {0.6, 132}, {0.7, 95},  {0.8, 55},  {0.9, 38},
+                                     {0.95, 26}, {0.97, 20}, {1.0, 20}};
+    const int n = sizeof(node) / sizeof(node[0]);
+    if (e <= node[0][0]) return node[0][1];
+    for (int k = 1; k < n; ++k)
+    {
+        if (e <= node[k][0])
+        {
+            const double w = (e - node[k - 1][0]) / (node[k][0] - node[k - 1][0]);
+            return node[k - 1][1] + w * (node[k][1] - node[k - 1][1]);
+        }
+    }
+    return node[n - 1][1];
+}
+
 std::string StabilityReport::text() const
 {
     std::ostringstream os;
@@ -24,12 +48,14 @@ std::string StabilityReport::text() const
     os << "DEM stability report (dt = " << dt << " s)\n"
        << "  Rayleigh time step            " << rayleigh << " s\n"
        << "  Hertz contact time at " << impactSpeed << " m/s  " << contactDuration << " s\n"
-       << "  mechanical limit on dt        " << dtMechanical << " s\n"
+       << "  steps per contact time        " << contactSteps << " (restitution to 1e-3)\n"
+       << "  mechanical limit on dt        " << dtMechanical << " s (refused above "
+       << dtRefused << " s)\n"
        << "  thermal, explicit m c/(H+hS)  " << thermalExplicit << " s\n"
        << "  thermal, conduction m c/H     " << thermalConduction << " s\n"
        << "  thermal limit on dt           " << dtThermal << " s\n"
        << "  drag relaxation m/beta        " << dragRelaxation << " s (exact update, no limit)\n"
-       << "  binding limit: " << limiting << "\n";
+       << "  binding limit: " << limiting << " (largest step advised " << dtLimit << " s)\n";
     return os.str();
 }
 
@@ -71,32 +97,36 @@ StabilityReport assessStability(const Particles& p, const MaterialTable& mats,
 {
     StabilityReport r;
     r.dt = s.dt;
-    if (!(std::isfinite(s.dt) && s.dt > 0))
-        throw InputError("DEM settings", "dt", str(s.dt), "a finite value > 0 [s]");
+    if (!(std::isfinite(s.dt) && s.dt >= 0))
+        throw InputError("DEM settings", "dt", str(s.dt),
+                         "a finite value > 0 [s], or 0 for the advisor's limit");
     const std::size_t n = p.nOwned;
     const double v = expectedImpactSpeed(p, s);
     r.impactSpeed = v;
     r.rayleigh = r.contactDuration = r.thermalExplicit = r.thermalConduction = inf;
     r.dragRelaxation = inf;
+    double dtC = inf;
+    // each contact kind's t_c and its step count; the binding one is reported
+    auto contact = [&](const PairKernel& k, double mstar, double Rstar)
+    {
+        const double tc = hertzContactDuration(mstar, k.k.Estar, Rstar, v);
+        const double steps = restitutionContactSteps(k.e);
+        r.contactDuration = std::min(r.contactDuration, tc);
+        if (tc / steps < dtC)
+        {
+            dtC = tc / steps;
+            r.contactSteps = steps;
+        }
+    };
     for (std::size_t i = 0; i < n; ++i)
     {
         const int a = p.material[i];
         const Material& m = mats[a];
         const double R = p.radius[i], mass = p.mass[i];
         r.rayleigh = std::min(r.rayleigh, rayleighTimeStep(R, m.rho, m.E, m.nu));
-        const double Es = table.pair(a, a).k.Estar;
-        r.contactDuration = std::min(r.contactDuration,
-                                     hertzContactDuration(0.5 * mass, Es, 0.5 * R, v));
-        for (std::size_t w = 0; w < nPlanes; ++w)
-        {
-            const double Ew = table.plane(w, a).k.Estar;
-            r.contactDuration = std::min(r.contactDuration, hertzContactDuration(mass, Ew, R, v));
-        }
-        for (std::size_t w = 0; w < nMeshes; ++w)
-        {
-            const double Ew = table.mesh(w, a).k.Estar;
-            r.contactDuration = std::min(r.contactDuration, hertzContactDuration(mass, Ew, R, v));
-        }
+        contact(table.pair(a, a), 0.5 * mass, 0.5 * R);
+        for (std::size_t w = 0; w < nPlanes; ++w) contact(table.plane(w, a), mass, R);
+        for (std::size_t w = 0; w < nMeshes; ++w) contact(table.mesh(w, a), mass, R);
         const double mc = 1 / p.invHeatCapacity[i];
         if (s.conduction && sumH[i] > 0)
             r.thermalConduction = std::min(r.thermalConduction, mc / sumH[i]);
@@ -105,14 +135,27 @@ StabilityReport assessStability(const Particles& p, const MaterialTable& mats,
         if (p.beta[i] > 0) r.dragRelaxation = std::min(r.dragRelaxation, mass / p.beta[i]);
     }
     const double dtR = s.rayleighFraction * r.rayleigh;
-    const double dtC = r.contactDuration / s.contactSteps;
     r.dtMechanical = std::min(dtR, dtC);
+    r.dtRefused = std::min(dtR, r.contactDuration / s.contactSteps);
     r.dtThermal = integrator == TemperatureIntegrator::explicitEuler ? r.thermalExplicit
                                                                      : r.thermalConduction;
-    const double dtLim = std::min(r.dtMechanical, r.dtThermal);
-    if (dtLim == dtR) r.limiting = "Rayleigh time step x rayleighFraction";
-    else if (dtLim == dtC) r.limiting = "Hertz contact time / contactSteps";
-    else r.limiting = "thermal limit of the " + s.temperatureIntegrator + " integrator";
+    r.dtLimit = std::min(r.dtMechanical, r.dtThermal);
+    if (r.dtLimit == dtR)
+    {
+        r.limiting = "Rayleigh time step x rayleighFraction";
+        r.bound = "Rayleigh";
+    }
+    else if (r.dtLimit == dtC)
+    {
+        r.limiting = "Hertz contact time / restitutionContactSteps(e)";
+        r.bound = "contact";
+    }
+    else
+    {
+        r.limiting = "thermal limit of the " + s.temperatureIntegrator + " integrator";
+        r.bound = "thermal";
+    }
+    if (r.dt == 0) r.dt = r.dtLimit;
     return r;
 }
 
@@ -122,7 +165,8 @@ void enforceStability(const StabilityReport& r, const DEMSettings& s,
     const double dtR = s.rayleighFraction * r.rayleigh;
     const double dtC = r.contactDuration / s.contactSteps;
     const double v = r.impactSpeed;
-    if (s.dt > r.dtMechanical)
+    const double dt = r.dt;
+    if (dt > r.dtRefused)
     {
         const std::string msg =
             (dtR <= dtC ? "dt <= " + str(s.rayleighFraction) + " x Rayleigh time step "
@@ -133,18 +177,26 @@ void enforceStability(const StabilityReport& r, const DEMSettings& s,
             + "; remedies: a smaller dt, a softer Young's modulus (contact time grows as "
               "E^-2/5, use a conductionCorrection for heat), a smaller maxImpactSpeed if the "
               "estimate " + str(v) + " m/s is pessimistic, or allowUnstableTimeStep";
-        if (!s.allowUnstableTimeStep) throw InputError("DEM time step", "dt", str(s.dt), msg);
-        log("Warning (allowUnstableTimeStep): dt = " + str(s.dt) + " s exceeds " + msg + "\n");
+        if (!s.allowUnstableTimeStep) throw InputError("DEM time step", "dt", str(dt), msg);
+        log("Warning (allowUnstableTimeStep): dt = " + str(dt) + " s exceeds " + msg + "\n");
     }
-    if (s.dt > r.dtThermal)
+    else if (dt > r.dtMechanical)
+    {
+        log("Warning: dt = " + str(dt) + " s is above " + str(r.dtMechanical)
+            + " s = Hertz contact time " + str(r.contactDuration) + " s / "
+            + str(r.contactSteps) + " steps, the step up to which an impact realises its "
+              "restitution to 1e-3 (restitutionContactSteps); the realised restitution may be "
+              "off by more; a smaller dt (or the advisor's dtLimit) holds it\n");
+    }
+    if (dt > r.dtThermal)
     {
         const std::string msg =
             "dt <= " + str(r.dtThermal) + " s, the stability limit m c_p/(sum H + h S) of the "
             + s.temperatureIntegrator + " temperature integrator; remedies: "
               "temperatureIntegrator exponential (convection exact), a smaller dt, or "
               "allowUnstableTimeStep";
-        if (!s.allowUnstableTimeStep) throw InputError("DEM time step", "dt", str(s.dt), msg);
-        log("Warning (allowUnstableTimeStep): dt = " + str(s.dt) + " s exceeds " + msg + "\n");
+        if (!s.allowUnstableTimeStep) throw InputError("DEM time step", "dt", str(dt), msg);
+        log("Warning (allowUnstableTimeStep): dt = " + str(dt) + " s exceeds " + msg + "\n");
     }
 }
 

@@ -7,9 +7,14 @@
 //   thermal, explicit    m c_p / (sum H + h S)  (forward Euler limit is 2x this; 1x kept) [s]
 //   drag relaxation      m / beta (reported; the exponential drag update is stable for any) [s]
 //
-// The DEM step must satisfy dt <= rayleighFraction t_R and dt <= t_c / contactSteps; with the
-// explicit temperature integrator also dt <= thermal limit. Otherwise System::initialise()
-// throws InputError naming the limit, its value and the remedies, unless the caller opted out.
+// The DEM step must satisfy dt <= rayleighFraction t_R and dt <= t_c / contactSteps (20: the
+// elastic impact's energy to 1e-3); with the explicit temperature integrator also dt <= thermal
+// limit. Otherwise System::initialise() throws InputError naming the limit, its value and the
+// remedies, unless the caller opted out. The mechanical limit reported (dtMechanical, and
+// dtLimit, the step a caller asking for the largest accepted step gets) also holds the
+// restitution promise: dt <= t_c / restitutionContactSteps(e) for each contact kind, so that
+// a damped impact realises its e to 1e-3; a dt between that and the refusal is accepted with a
+// logged warning.
 #pragma once
 
 #include "thermalDEM/dem/integrator.hpp"
@@ -26,6 +31,15 @@ namespace thermalDEM {
 
 double rayleighTimeStep(double R, double rho, double E, double nu);
 
+// Steps per Hertz contact time t_c (at the largest expected impact speed) with which velocity
+// Verlet realises the restitution e of a head-on Hertz-Tsuji impact to |e_real - e| <= 1e-3,
+// pair and wall, any phase of the first touch [-]. Measured (tutorials/stabilityMap,
+// restitution experiment; the damped Hertz impact is self-similar, so the count depends on e
+// alone), 10 % added, never below 20 (the elastic contact's energy to 1e-3), linear in e
+// between the measured nodes; e <= 0.2 takes the largest count (301). e in (0, 1]; measured
+// down to e = 0.02.
+double restitutionContactSteps(double e);
+
 struct StabilityReport
 {
     double dt = 0;
@@ -35,9 +49,14 @@ struct StabilityReport
     double thermalExplicit = 0;     // smallest m c_p / (sum H + hS) over particles [s] (inf if none)
     double thermalConduction = 0;   // smallest m c_p / sum H (the part left explicit) [s]
     double dragRelaxation = 0;      // smallest m / beta [s] (inf without drag)
-    double dtMechanical = 0;        // min(rayleighFraction t_R, t_c / contactSteps) [s]
+    double dtMechanical = 0;        // min(rayleighFraction t_R, min over contact kinds of
+                                    //     t_c / restitutionContactSteps(e)) [s]
+    double dtRefused = 0;           // min(rayleighFraction t_R, t_c / contactSteps): above, refused [s]
     double dtThermal = 0;           // thermal limit of the selected integrator [s]
+    double contactSteps = 0;        // restitutionContactSteps(e) of the binding contact kind [-]
+    double dtLimit = 0;             // min(dtMechanical, dtThermal): the largest step advised [s]
     std::string limiting;           // name of the binding limit
+    std::string bound;              // its short name: contact | Rayleigh | thermal
 
     // Multi-line human-readable summary, one time scale a line.
     std::string text() const;

@@ -5,6 +5,7 @@
 #include "thermalDEM/common/error.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 
 namespace thermalDEM {
@@ -87,9 +88,21 @@ void System::assessStability()
 {
     report_ = thermalDEM::assessStability(p_, mats_, table_, planes_.size(), meshes_.size(), sumH_,
                                           set_, integrator_);
+    set_.dt = report_.dt;       // dt 0: the advisor's limit
     release_.configure(report_.impactSpeed, set_.energyGainTolerance);
     log(report_.text());
     enforceStability(report_, set_, [this](const std::string& s) { log(s); });
+}
+
+void System::setTimeStep(double dt)
+{
+    if (!(std::isfinite(dt) && dt > 0))
+        throw InputError("DEM time step", "dt", str(dt), "a finite value > 0 [s]");
+    if (!initialised_) initialise();
+    StabilityReport r = report_;
+    r.dt = dt;
+    enforceStability(r, set_, [this](const std::string& s) { log(s); });
+    report_.dt = set_.dt = dt;
 }
 
 void System::rebuildLists()

@@ -53,7 +53,13 @@ public:
     int addWall(const PlaneWall& w);
     int addWall(const TriangleWall& w);
     // Validate input, compute the stability report, build the lists and the initial forces.
+    // Settings dt 0: dt becomes the report's dtLimit (the largest step the advisor accepts).
     void initialise();
+
+    // A new DEM step dt for the steps that follow (e.g. a CFD step that changed), checked
+    // against the stability report's limits like the first (throws InputError above them
+    // unless allowUnstableTimeStep). Initialises the system first if needed.
+    void setTimeStep(double dt);
 
     // One DEM step of settings().dt; run(n) = n steps.
     void step();

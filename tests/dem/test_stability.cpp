@@ -161,3 +161,59 @@ TEST(Stability, reassessAfterCouplingFieldsChange)
     sys.coupling().hS[0] = 10 * mc / 1e-5;                  // limit 1e-6 s < dt
     EXPECT_THROW(sys.reassessStability(), InputError);
 }
+
+// dt 0 asks for the advisor's largest advised step: the mechanical limit that keeps a damped
+// impact's restitution to 1e-3 (t_c / restitutionContactSteps(0.9), below the refusal at
+// t_c/20), named as the contact limit; the impact then realises e = 0.9 to 1e-3.
+TEST(Stability, zeroDtTakesTheLimitThatHoldsTheRestitution)
+{
+    MaterialTable mats;
+    mats.add(material("soft", 1e7, 0.3, 2500, 0.9, 0.0));
+    DEMSettings s = quietSettings(0);
+    s.maxImpactSpeed = 1.0;
+    System sys(mats, s);
+    ParticleInit p;
+    p.radius = 1e-3;
+    p.x = {0, 0, 1.001e-3};
+    p.v = {0, 0, -1.0};
+    sys.addParticle(p);
+    PlaneWall w;
+    w.name = "floor";
+    sys.addWall(w);
+    sys.initialise();
+    const auto& r = sys.stability();
+    EXPECT_EQ(sys.settings().dt, r.dtLimit);
+    EXPECT_EQ(r.bound, "contact");
+    EXPECT_NEAR(r.dtLimit * restitutionContactSteps(0.9) / r.contactDuration, 1, 1e-12);
+    EXPECT_LT(r.dtLimit, r.dtRefused);
+    const auto out = runImpact(sys);
+    EXPECT_NEAR(out.v1.z, 0.9, 1e-3);
+}
+
+// setTimeStep: a step below the limit is taken, one between the restitution limit and the
+// refusal is taken with a warning, one above the refusal is refused and the old step kept.
+TEST(Stability, setTimeStepChecksTheNewStep)
+{
+    MaterialTable mats;
+    mats.add(material("soft", 1e7, 0.3, 2500, 0.9, 0.0));
+    std::string logged;
+    DEMSettings s = quietSettings(0);
+    s.maxImpactSpeed = 1.0;
+    s.log = [&](const std::string& line) { logged += line; };
+    System sys(mats, s);
+    ParticleInit p;
+    p.radius = 1e-3;
+    sys.addParticle(p);
+    sys.initialise();
+    const auto& r = sys.stability();
+    sys.setTimeStep(0.5 * r.dtLimit);
+    EXPECT_EQ(sys.settings().dt, 0.5 * r.dtLimit);
+    logged.clear();
+    const double between = 0.5 * (r.dtMechanical + r.dtRefused);
+    sys.setTimeStep(between);
+    EXPECT_EQ(sys.settings().dt, between);
+    EXPECT_NE(logged.find("restitution"), std::string::npos) << logged;
+    EXPECT_THROW(sys.setTimeStep(2 * r.dtRefused), InputError);
+    EXPECT_EQ(sys.settings().dt, between);
+    EXPECT_THROW(sys.setTimeStep(0), InputError);
+}

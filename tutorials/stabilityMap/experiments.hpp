@@ -4,7 +4,8 @@
 // it from here.
 //
 //   contact      binary (or particle-wall) elastic impact, e = 1, mu = 0, no gravity; DEM step
-//                against the advisor's dtMechanical = min(0.3 t_Rayleigh, t_c/20)
+//                against the advisor's dtMechanical = min(0.3 t_Rayleigh, t_c/20); with e < 1
+//                the realised restitution against t_c / restitutionContactSteps(e)
 //   thermal      one particle, convective conductance hS to a fixed fluid temperature; step
 //                against the advisor's thermalExplicit = m c/(sum H + hS); "explicit" and
 //                "exponential" temperature integrators
@@ -60,6 +61,7 @@ struct ContactCase
     bool wall = false;          // particle on a plane instead of two particles
     double E = 1e7, nu = 0.3, rho = 2500, R = 1e-3;
     double speed = 1.0;         // relative approach speed [m/s]
+    double e = 1;               // restitution of the material (damped contact when < 1)
     // classification: |KE after / KE before - 1| above this is a failure (1e-3, as for the realised restitution)
     double energyTolerance = 1e-3;
 };
@@ -71,7 +73,7 @@ inline Material elasticMaterial(const ContactCase& c)
     m.E = c.E;
     m.nu = c.nu;
     m.rho = c.rho;
-    m.e = 1;
+    m.e = c.e;
     m.mu = 0;
     m.lambda = 1;
     m.cp = 1000;
@@ -191,6 +193,37 @@ inline Sample contactWorst(const ContactCase& c, double dt, int phases = 8)
         if (!(s.error <= worst.error)) { worst.error = s.error; worst.change = s.change; }
         if (!s.stable && worst.stable) { worst.stable = false; worst.note = s.note; }
         worst.detected |= s.detected;
+    }
+    return worst;
+}
+
+// The Hertz contact time of the case's impact [s] (the advisor's t_c for it).
+inline double contactTime(const ContactCase& c)
+{
+    return contactReport(c).contactDuration;
+}
+
+// Realised restitution of one impact at step dt: e_r = sqrt(KE after / KE before) (head-on,
+// frictionless, no rotation: the kinetic energy is that of the normal relative motion);
+// error = |e_r - c.e|, the worst of `phases` first-touch phases. stable: every phase within
+// c.energyTolerance of the input e and no other failure of contactRun.
+inline Sample restitutionWorst(const ContactCase& c, double dt, int phases = 8)
+{
+    Sample worst;
+    worst.dt = dt;
+    for (int k = 0; k < phases; ++k)
+    {
+        Sample s = contactRun(c, dt, (k + 0.5) / phases);
+        const double er = std::sqrt(std::max(0.0, 1 + s.change));
+        const double err = std::abs(er - c.e);
+        if (!(err <= worst.error)) { worst.error = err; worst.change = er - c.e; }
+        // contactRun's own energy criterion is for e = 1; any other failure counts
+        const bool ok = err <= c.energyTolerance && (s.stable || s.note == "energy error");
+        if (!ok && worst.stable)
+        {
+            worst.stable = false;
+            worst.note = err > c.energyTolerance ? "restitution error" : s.note;
+        }
     }
     return worst;
 }
