@@ -9,7 +9,8 @@ Description
     The fluid is volume-averaged (fluid fraction alpha, interstitial velocity
     U, "model A": the pressure gradient is shared between fluid and particles)
     and solved with PIMPLE; the particles are moved, collided and heated by
-    libthermalDEM, N = deltaT/demDeltaT sub-steps per fluid step. Without
+    libthermalDEM, N DEM sub-steps per fluid step (demDeltaT or demSubSteps;
+    adjustTimeStep rounds the CFD step to whole DEM steps). Without
     constant/thermalDEMProperties there are no particles and the solver is
     pimpleFoam on a static mesh; without 0/T there is no energy equation.
 
@@ -45,7 +46,7 @@ int main(int argc, char *argv[])
     #include "createTimeControls.H"
     #include "createFields.H"
     #include "CourantNo.H"
-    #include "setInitialDeltaT.H"
+    #include "setInitialCoupledDeltaT.H"
 
     turbulence->validate();
     bed.write(cloud, Tptr.get(), 0);
@@ -59,7 +60,7 @@ int main(int argc, char *argv[])
     {
         #include "readTimeControls.H"
         #include "CourantNo.H"
-        #include "setDeltaT.H"
+        #include "setCoupledDeltaT.H"
 
         ++runTime;
 

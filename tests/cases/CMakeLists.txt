@@ -35,9 +35,17 @@ thermalDEM_add_case_test(wallHeatTransfer
 # bad input: each variant must stop with a message naming what is wrong (badInput.sh)
 foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedModelCoeffs
         unknownParticleVoidFraction badRestitution demStepAboveLimit cfdStepNotMultiple
+        bothDEMStepKeywords subStepsAboveLimit
         particleOutsideMesh missingWallEntry porosityBelowFloor)
     thermalDEM_add_case_test(badInput.${variant}
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
+endforeach()
+
+# steps chosen for the user (demDeltaT auto, demSubSteps, adjustTimeStep): the chosen steps
+# and the limits that bound them, and bit for bit the run with those steps given by hand
+foreach(variant auto subSteps adjust adjustSubSteps courant)
+    thermalDEM_add_case_test(demSteps.${variant}
+        COMMAND ${cases}/demSteps.sh ${variant} ${work}/demSteps.${variant})
 endforeach()
 
 # restart (startFrom latestTime) equals the uninterrupted run bit for bit

@@ -34,6 +34,13 @@ badRestitution)
 demStepAboveLimit)
     sed -i 's/^demDeltaT       5e-6;/demDeltaT       5e-5;/; s/^deltaT          1e-3;/deltaT          1e-3;/' $props
     expect=("dt = 5e-05 is not valid" "contact time" "remedies" "thermalDEMProperties") ;;
+bothDEMStepKeywords)
+    sed -i 's/^demDeltaT       5e-6;/demDeltaT       5e-6;\ndemSubSteps     200;/' $props
+    expect=("both demDeltaT and demSubSteps given" "demDeltaT auto" "thermalDEMProperties") ;;
+subStepsAboveLimit)
+    # 2 sub-steps of the 1 ms CFD step: 0.5 ms, far above the contact limit
+    sed -i 's/^demDeltaT       5e-6;/demSubSteps     2;/' $props
+    expect=("DEM step 0.0005" "is refused" "contact time" "demSubSteps") ;;
 cfdStepNotMultiple)
     sed -i 's/^deltaT          1e-3;/deltaT          1.0001e-3;/' system/controlDict
     expect=("not a whole multiple of demDeltaT" "0.0010001" "controlDict deltaT") ;;

@@ -107,6 +107,46 @@ thermalDEM::DEMSettings readDEMSettings(const dictionary& d, scalar dt, const ve
 }
 
 
+// demDeltaT <number> | demDeltaT auto | demSubSteps N: exactly one of the two keywords
+Foam::demStepInput readDEMStep(const dictionary& d)
+{
+    demStepInput in;
+    const bool hasDt = d.found("demDeltaT"), hasN = d.found("demSubSteps");
+    if (hasDt == hasN)
+    {
+        FatalIOErrorInFunction(d)
+            << (hasDt ? "both demDeltaT and demSubSteps given" : "neither demDeltaT nor demSubSteps given")
+            << "; give exactly one: demDeltaT <step [s]> | demDeltaT auto | demSubSteps <N>"
+            << nl << exit(FatalIOError);
+    }
+    if (hasN)
+    {
+        in.subSteps = d.get<label>("demSubSteps");
+        if (in.subSteps < 1)
+        {
+            FatalIOErrorInFunction(d)
+                << "demSubSteps " << in.subSteps << " is not valid; expected a whole number >= 1"
+                << nl << exit(FatalIOError);
+        }
+        return in;
+    }
+    ITstream& is = d.lookup("demDeltaT");
+    const token t(is);
+    if (t.isWord() && t.wordToken() == "auto")
+    {
+        in.automatic = true;
+        return in;
+    }
+    if (t.isNumber()) in.demDeltaT = t.number();
+    if (!(t.isNumber() && in.demDeltaT > 0))
+    {
+        FatalIOErrorInFunction(d)
+            << "demDeltaT " << t << " is not valid; expected a time step > 0 [s] or auto"
+            << nl << exit(FatalIOError);
+    }
+    return in;
+}
+
 } // namespace
 
 
@@ -117,14 +157,10 @@ Foam::cloudSettings Foam::readCloudSettings(const dictionary& d, const vector& g
     loggedReader r(d);
 
     s.cloudName = r.get<word>("cloudName", "thermalDEMCloud");
-    s.demDeltaT = d.get<scalar>("demDeltaT");
-    if (!(s.demDeltaT > 0))
-    {
-        FatalIOErrorInFunction(d)
-            << "demDeltaT " << s.demDeltaT << " is not valid; expected a time step > 0 [s]"
-            << nl << exit(FatalIOError);
-    }
-    r.add("demDeltaT", s.demDeltaT, true);
+    s.demStep = readDEMStep(d);
+    if (s.demStep.subSteps > 0) r.add("demSubSteps", s.demStep.subSteps, true);
+    else if (s.demStep.automatic) r.add("demDeltaT", word("auto"), true);
+    else r.add("demDeltaT", s.demStep.demDeltaT, true);
     s.alphaMin = r.get<scalar>("alphaMin", 0.2);
     // frozen: particles held where they are (a fixed porous bed); exchange still computed
     {
@@ -147,6 +183,6 @@ Foam::cloudSettings Foam::readCloudSettings(const dictionary& d, const vector& g
     Info<< "thermalDEM: coupling settings: " << r.str().c_str() << nl;
 
     s.materials = readMaterials(d);
-    s.dem = readDEMSettings(d, s.demDeltaT, g);
+    s.dem = readDEMSettings(d, s.demStep.demDeltaT, g);
     return s;
 }

@@ -15,6 +15,8 @@ Description
 #include "dictionary.H"
 #include "vector.H"
 
+#include "stepChoice.H"
+
 #include "thermalDEM/dem/system.hpp"
 #include "thermalDEM/exchange/cellVoidFraction.hpp"
 #include "thermalDEM/exchange/convection.hpp"
@@ -41,7 +43,7 @@ struct particleVoidFractionModel
 struct cloudSettings
 {
     word cloudName;
-    scalar demDeltaT = 0;       // [s]
+    demStepInput demStep;       // demDeltaT <number> | auto, or demSubSteps N
     scalar alphaMin = 0;        // the run stops below this fluid fraction
     bool frozen = false;        // particles held in place (a fixed porous bed)
     exchangeModels exchange;

@@ -115,9 +115,13 @@ Foam::thermalDEMCloud::thermalDEMCloud
     );
     locator_.reset(new particleLocator(mesh_));
     settings_ = readCloudSettings(dict_(), g_);
-    checkSubSteps(mesh_.time().deltaTValue());
-    if (stop_.requested()) return;
+    steps_.reset(new stepChoice(settings_.demStep));
+    adjustTimeStep_ = mesh_.time().controlDict().getOrDefault<bool>("adjustTimeStep", false);
     buildSystem();
+    setStepLimit();
+    // with adjustTimeStep the solver chooses the first step (chooseDeltaT)
+    if (!adjustTimeStep_) checkSubSteps(mesh_.time().deltaTValue());
+    if (stop_.requested()) return;
 
     // Initial state: void fraction and coefficients for the first step
     locate();
@@ -172,24 +176,73 @@ void Foam::thermalDEMCloud::buildSystem()
     const auto& P = sys_->view();
     values_.cell.assign(P.size(), -1);
     Info<< "thermalDEM: " << P.nOwned << " particles, " << sys_->meshes().size()
-        << " wall patches, demDeltaT " << settings_.demDeltaT << nl << endl;
+        << " wall patches" << nl << endl;
+}
+
+
+void Foam::thermalDEMCloud::setStepLimit()
+{
+    // the same limit on every rank: the smallest, named by the rank that has it
+    const thermalDEM::StabilityReport& r = sys_->stability();
+    const scalar limit = returnReduce(scalar(r.dtLimit), minOp<scalar>());
+    static const wordList bounds({"contact", "Rayleigh", "thermal"});
+    label which = r.dtLimit == limit ? bounds.find(word(r.bound)) : bounds.size();
+    if (which < 0) which = bounds.size();
+    reduce(which, minOp<label>());
+    steps_->setLimit(limit, which < bounds.size() ? bounds[which] : word("none"));
 }
 
 
 void Foam::thermalDEMCloud::checkSubSteps(scalar dt)
 {
-    const scalar ratio = dt/settings_.demDeltaT;
-    nSubSteps_ = label(std::round(ratio));
-    if (nSubSteps_ < 1 || mag(ratio - nSubSteps_) > 1e-6*ratio)
+    const chosenSteps c = steps_->forDeltaT(dt, cfdBound_);
+    if (c.n == 0)
     {
-        const scalar demDt = settings_.demDeltaT;
+        const scalar demDt = c.dem;
         stop_.request(FUNCTION_NAME, [=](Ostream& os)
         {
             os  << "the CFD deltaT " << dt << " is not a whole multiple of demDeltaT "
-                << demDt << " (ratio " << ratio << ")" << nl
-                << "    Set system/controlDict deltaT to n*demDeltaT, with adjustTimeStep no. ";
+                << demDt << " (ratio " << dt/demDt << ")" << nl
+                << "    Set system/controlDict deltaT to n*demDeltaT, or adjustTimeStep yes"
+                << " (the step is then rounded to whole DEM steps), or demSubSteps. ";
         }, &dict_());
+        return;
     }
+    nSubSteps_ = c.n;
+    if (c.dem != sys_->settings().dt)
+    {
+        try
+        {
+            sys_->setTimeStep(c.dem);
+        }
+        catch (const std::exception& err)
+        {
+            const std::string what = err.what();
+            stop_.request(FUNCTION_NAME, [=](Ostream& os)
+            {
+                os  << "the DEM step " << c.dem << " = CFD step " << dt << " / " << c.n
+                    << " is refused: " << what.c_str() << nl
+                    << "    Use more demSubSteps, a smaller deltaT or maxDeltaT. ";
+            }, &dict_());
+            return;
+        }
+    }
+    steps_->log(c, Info);
+}
+
+
+Foam::scalar Foam::thermalDEMCloud::chooseDeltaT(scalar courant, scalar maxDeltaT)
+{
+    const chosenSteps c = steps_->adjust(courant, maxDeltaT, maxCouplingDeltaT());
+    cfdBound_ = c.cfdBound;
+    return c.cfd;
+}
+
+
+Foam::scalar Foam::thermalDEMCloud::maxCouplingDeltaT() const
+{
+    // the fluid-particle coupling limit: couplingLimit.C
+    return GREAT;
 }
 
 

@@ -28,7 +28,7 @@ Description
       evolve():   cells -> particles, after the fluid solve
         interpolate   U, grad p, T of the new fluid state at the particles
         exchange      heat rate q_i = G_i (T_f,i - T_i)   (what the fluid lost)
-        DEM           N = deltaT/demDeltaT sub-steps; drag beta (U_f - v)
+        DEM           N sub-steps of the DEM step (stepChoice.H); drag beta (U_f - v)
                       integrated exactly by the DEM; impulses J_i accumulated
         deposit       Fd from the impulses
         migrate       particles that left the rank's cells, then the ghosts
@@ -87,6 +87,9 @@ private:
     const bool active_;
     autoPtr<IOdictionary> dict_;
     cloudSettings settings_;
+    std::unique_ptr<stepChoice> steps_; // CFD and DEM steps, from settings_.demStep
+    bool adjustTimeStep_ = false;       // controlDict adjustTimeStep
+    word cfdBound_ = "deltaT";          // what bound the CFD step (chooseDeltaT)
     label nSubSteps_ = 0;
 
     // The parts, in the order of a coupling step's data flow
@@ -110,6 +113,10 @@ private:
     runStop stop_;
 
     void buildSystem();
+    //- The advisor's DEM step limit (smallest over ranks) to the step choice
+    void setStepLimit();
+    //- The DEM sub-steps of a CFD step dt and the DEM step (System::setTimeStep); a stop
+    //  request if dt is not a whole multiple of a fixed demDeltaT or the step is refused
     void checkSubSteps(scalar dt);
 
     // Phases of a coupling step
@@ -133,6 +140,13 @@ public:
 
     //- Is there a cloud (constant/thermalDEMProperties present)?
     bool active() const { return active_; }
+
+    //- adjustTimeStep yes: the CFD step [s] from the Courant step and maxDeltaT, within the
+    //  coupling limit, a whole number of DEM steps (stepChoice)
+    scalar chooseDeltaT(scalar courant, scalar maxDeltaT);
+
+    //- The largest CFD step the fluid-particle coupling allows [s]
+    scalar maxCouplingDeltaT() const;
 
     //- Particles -> cells, at the start of a CFD step of size dt
     void prepare(scalar dt);
