@@ -12,7 +12,8 @@
 //               the first failure from small steps up on a 2^(1/8) grid, refined by bisection
 //               (to 1e-3); criteria: contact "|dE/E| > 1e-3 or gain/miss" (the test's) and
 //               "library detects energy gain" (System::diagnostics()); thermal and drag
-//               "grows" (the test's: a perturbation of the equilibrium grows) and "overshoots".
+//               "grows" (the test's: a perturbation of the equilibrium grows) and "overshoots";
+//               restitution (damped impacts, e = 1, 0.9, 0.5) "|e_real - e| > 1e-3".
 // The experiments are those of tests/stability/experiments.hpp (the test asserts on them).
 #include "experiments.hpp"
 
@@ -111,6 +112,24 @@ int main(int argc, char** argv)
             [&](double q) { return contactWorst(c, q * r.dtMechanical).detected; }, 0.125, 64);
         failure(fail, "contact", method, "library detects energy gain", r.dtMechanical, g);
     }
+
+    // Restitution: the same impacts damped (e = 1, 0.9, 0.5), pair and wall: the first step
+    // at which |e_real - e| > 1e-3, against the advisor's dtMechanical (t_c /
+    // restitutionContactSteps(e)); failures.csv only (not plotted).
+    for (double e : {1.0, 0.9, 0.5})
+        for (bool wall : {false, true})
+        {
+            ContactCase c;
+            c.e = e;
+            c.wall = wall;
+            const StabilityReport r = contactReport(c);
+            const std::string method =
+                std::string(wall ? "wall" : "pair") + " 1 m/s e " + str(e);
+            const double f = failureRatio(
+                [&](double q) { return !restitutionWorst(c, q * r.dtMechanical).stable; },
+                0.125, 64);
+            failure(fail, "restitution", method, "|e_real - e| > 1e-3", r.dtMechanical, f);
+        }
 
     // Thermal: one particle convecting to a fixed fluid temperature.
     {
