@@ -74,6 +74,9 @@ for cfd, cb, n, dem, db in lines:
         fail.append(f"CFD step {cfd!r} is not {n} x DEM step {dem!r}")
     if dem > limit * (1 + 1e-3):
         fail.append(f"DEM step {dem!r} above the advisor's limit {limit}")
+# exact: the library warns of any DEM step above its limit (the report prints 4 digits)
+if "Warning: dt" in log:
+    fail.append("a DEM step above the advisor's limit: " + log[log.index("Warning: dt"):][:120])
 cfd, cb, n, dem, db = lines[0]
 cfd, n, dem = float(cfd), int(n), float(dem)
 expect = {"auto": ("deltaT", "contact"), "subSteps": ("deltaT", "demSubSteps"),
