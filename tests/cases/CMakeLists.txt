@@ -47,6 +47,8 @@ foreach(variant auto subSteps adjust adjustSubSteps courant)
     thermalDEM_add_case_test(demSteps.${variant}
         COMMAND ${cases}/demSteps.sh ${variant} ${work}/demSteps.${variant})
 endforeach()
+thermalDEM_add_case_test(demSteps.autoParallel PROCS 2
+    COMMAND ${cases}/demSteps.sh autoParallel ${work}/demSteps.autoParallel)
 
 # restart (startFrom latestTime) equals the uninterrupted run bit for bit
 thermalDEM_add_case_test(restart COMMAND ${cases}/restart.sh ${work}/restart)

@@ -11,9 +11,13 @@
 #   adjustSubSteps  demSubSteps 200, adjustTimeStep yes, maxDeltaT 2 ms: 200 x the limit binds
 #   courant         demDeltaT 2.5e-6, adjustTimeStep yes, maxCo 0.002: the Courant step
 #                   binds and varies, each step a whole number of DEM steps (no hand run)
+#   autoParallel    auto on 2 ranks (split in x): the ranks agree on one limit (the smallest)
+#                   and both runs' processor files are compared
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 variant=$1; work=$2
+parallel=no
+[ "$variant" = autoParallel ] && { parallel=yes; variant=auto; }
 source "$here/../../etc/bashrc"
 rm -rf "$work"; mkdir -p "$work"
 props=constant/thermalDEMProperties
@@ -24,12 +28,21 @@ prep() {  # prep <dir>
      foamDictionary -entry writeControl -set runTime system/controlDict > /dev/null
      foamDictionary -entry writeInterval -set 0.005 system/controlDict > /dev/null
      foamDictionary -entry writePrecision -set 17 system/controlDict > /dev/null
-     blockMesh > log.blockMesh 2>&1)
+     blockMesh > log.blockMesh 2>&1
+     if [ $parallel = yes ]; then
+         cp "$here/parallelBed/system/decomposeParDict" system/
+         decomposePar > log.decomposePar 2>&1
+     fi)
 }
 set_() { foamDictionary -entry "$2" -set "$3" "$1" > /dev/null; }
 add_() { foamDictionary -entry "$2" -add "$3" "$1" > /dev/null; }
-solve() { (cd "$1" && thermalDEMFoam > log.thermalDEMFoam 2>&1) \
-          || { tail -30 "$1/log.thermalDEMFoam"; exit 1; }; }
+solve() {
+    if [ $parallel = yes ]; then (cd "$1" && mpirun -np 2 thermalDEMFoam -parallel \
+        > log.thermalDEMFoam 2>&1) || { tail -30 "$1/log.thermalDEMFoam"; exit 1; }
+    else (cd "$1" && thermalDEMFoam > log.thermalDEMFoam 2>&1) \
+        || { tail -30 "$1/log.thermalDEMFoam"; exit 1; }
+    fi
+}
 
 prep "$work/chosen"
 cd "$work/chosen"
@@ -117,17 +130,20 @@ prep "$work/byHand"
 (cd "$work/byHand" && sed -i "s/^demDeltaT .*/demDeltaT       $dem;/" $props \
     && sed -i "s/^deltaT .*/deltaT          $cfd;/" system/controlDict)
 solve "$work/byHand"
-last=$(cd "$work/chosen" && ls -d [0-9]* | sort -g | tail -1)
+dirs=.; [ $parallel = yes ] && dirs="processor0 processor1"
+last=$(cd "$work/chosen/${dirs%% *}" && ls -d [0-9]* | sort -g | tail -1)
 [ "$last" != 0 ] || { echo "FAIL: nothing written"; exit 1; }
 status=0; n=0
+for d in $dirs; do
 for f in U p T alpha dragSource lagrangian/thermalDEMCloud/{positions,U,omega,T,f,torque,Q,contactHistory}; do
-    a="$work/chosen/$last/$f"; b="$work/byHand/$last/$f"
+    a="$work/chosen/$d/$last/$f"; b="$work/byHand/$d/$last/$f"
     [ -f "$a" ] || continue
-    [ -f "$b" ] || { echo "FAIL: $last/$f missing in the hand run"; status=1; continue; }
+    [ -f "$b" ] || { echo "FAIL: $d/$last/$f missing in the hand run"; status=1; continue; }
     if cmp -s <(sed 1,/^}/d "$a") <(sed 1,/^}/d "$b"); then n=$((n+1)); else
-        echo "FAIL: $last/$f differs from the hand run"; status=1
+        echo "FAIL: $d/$last/$f differs from the hand run"; status=1
         diff <(sed 1,/^}/d "$a") <(sed 1,/^}/d "$b") | head -4
     fi
+done
 done
 [ $n -ge 10 ] || { echo "FAIL: only $n files compared"; status=1; }
 [ $status = 0 ] && echo "PASS: $variant: $n files at $last identical to the hand run"
