@@ -135,8 +135,8 @@ StabilityReport assessStability(const Particles& p, const MaterialTable& mats,
         if (p.beta[i] > 0) r.dragRelaxation = std::min(r.dragRelaxation, mass / p.beta[i]);
     }
     const double dtR = s.rayleighFraction * r.rayleigh;
-    r.dtMechanical = std::min(dtR, dtC);
     r.dtRefused = std::min(dtR, r.contactDuration / s.contactSteps);
+    r.dtMechanical = std::min(std::min(dtR, dtC), r.dtRefused);   // never above the refusal
     r.dtThermal = integrator == TemperatureIntegrator::explicitEuler ? r.thermalExplicit
                                                                      : r.thermalConduction;
     r.dtLimit = std::min(r.dtMechanical, r.dtThermal);
@@ -148,6 +148,11 @@ StabilityReport assessStability(const Particles& p, const MaterialTable& mats,
     else if (r.dtLimit == dtC)
     {
         r.limiting = "Hertz contact time / restitutionContactSteps(e)";
+        r.bound = "contact";
+    }
+    else if (r.dtLimit == r.dtRefused)
+    {
+        r.limiting = "Hertz contact time / contactSteps";
         r.bound = "contact";
     }
     else

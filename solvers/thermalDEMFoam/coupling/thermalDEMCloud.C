@@ -211,17 +211,23 @@ void Foam::thermalDEMCloud::checkSubSteps(scalar dt)
     nSubSteps_ = c.n;
     if (c.dem != sys_->settings().dt)
     {
+        // each rank checks its own particles; a refusal on any stops every rank
+        std::string what;
         try
         {
             sys_->setTimeStep(c.dem);
         }
         catch (const std::exception& err)
         {
-            const std::string what = err.what();
+            what = std::string(": ") + err.what();
+        }
+        if (returnReduce(!what.empty(), orOp<bool>()))
+        {
+            if (what.empty()) what = " by the stability advisor of another rank";
             stop_.request(FUNCTION_NAME, [=](Ostream& os)
             {
                 os  << "the DEM step " << c.dem << " = CFD step " << dt << " / " << c.n
-                    << " is refused: " << what.c_str() << nl
+                    << " is refused" << what.c_str() << nl
                     << "    Use more demSubSteps, a smaller deltaT or maxDeltaT. ";
             }, &dict_());
             return;
