@@ -217,3 +217,23 @@ TEST(Stability, setTimeStepChecksTheNewStep)
     EXPECT_EQ(sys.settings().dt, between);
     EXPECT_THROW(sys.setTimeStep(0), InputError);
 }
+
+// A contactSteps above the restitution count: the advised step is the refusal limit itself,
+// never above it (dt 0 must be accepted), still named the contact limit.
+TEST(Stability, advisedStepNeverAboveTheRefusal)
+{
+    MaterialTable mats;
+    mats.add(material("soft", 1e7, 0.3, 2500, 0.9, 0.0));
+    DEMSettings s = quietSettings(0);
+    s.maxImpactSpeed = 1.0;
+    s.contactSteps = 100;       // restitutionContactSteps(0.9) is 38
+    System sys(mats, s);
+    ParticleInit p;
+    p.radius = 1e-3;
+    sys.addParticle(p);
+    sys.initialise();           // would throw if dtLimit were above the refusal
+    const auto& r = sys.stability();
+    EXPECT_EQ(r.dtLimit, r.dtRefused);
+    EXPECT_NEAR(r.dtLimit * 100 / r.contactDuration, 1, 1e-12);
+    EXPECT_EQ(r.bound, "contact");
+}
