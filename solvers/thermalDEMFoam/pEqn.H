@@ -1,7 +1,7 @@
 // pEqn.H: pressure corrector with the fluid fraction in continuity,
 //     d(alpha)/dt + div(alphaf phi) = 0
 // Reads:  tUEqn/UEqn (from UEqn.H), U, phi, p, alpha, alphaf, pRefCell, pRefValue, fvOptions
-// Writes: p, phi, alphaPhi (conservative fluxes), U (corrected)
+// Writes: p, phi, alphaPhi (conservative fluxes), U (corrected: cellVelocity.H)
 
 volScalarField rAU(1.0/UEqn.A());
 surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
@@ -50,6 +50,6 @@ while (pimple.correctNonOrthogonal())
 
 p.relax();
 
-U = HbyA - rAU*alpha*fvc::grad(p);
+#include "cellVelocity.H"
 U.correctBoundaryConditions();
 fvOptions.correct(U);

@@ -101,5 +101,18 @@ for t in ('4', '8'):
     print('t = %s s: largest difference from Schumann, fluid %.3f, particles %.3f (bound 0.06)'
           % (t, ef, es))
     ok = ok and ef < 0.06 and es < 0.06
+    # Continuity in a column of constant cross-section with held particles: alpha U = U_in in
+    # every cell layer, bed, edges and free fluid alike (the face fluxes carry it to the
+    # pressure solver's tolerance). Bound 5 %: a cell velocity from the cell-averaged pressure
+    # gradient is 36 to 107 % off in the layers at the bed's edges; drag, Re and h of those
+    # layers' particles are computed from it, and 5 % of U is the largest error in them that
+    # keeps h (~U^0.7, Gunn) within the 0.06 of the temperatures above.
+    Uz = [u[2] for u in foamio.read_internal_field(os.path.join(case, t, 'U'))]
+    alpha = foamio.read_internal_field(os.path.join(case, t, 'alpha'))
+    err = [al * u / U - 1 for al, u in zip(alpha, Uz)]
+    k = max(range(len(err)), key=lambda i: abs(err[i]))
+    print('t = %s s: largest |alpha U/U_in - 1| over the cell layers %.2g, layer %d (bound 0.05)'
+          % (t, abs(err[k]), k))
+    ok = ok and abs(err[k]) < 0.05
 print('PASS' if ok else 'FAIL')
 sys.exit(0 if ok else 1)
