@@ -1,5 +1,6 @@
 list(APPEND THERMALDEM_SOURCES
     dem/conduction.cpp
+    dem/collectiveResponse.cpp
     dem/contact.cpp
     dem/contactHistory.cpp
     dem/energyLedger.cpp

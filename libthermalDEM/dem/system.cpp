@@ -133,6 +133,7 @@ void System::step()
     const double halfSkin2 = 0.25 * set_.skin * set_.skin;        // (skin/2)^2
     const bool moved = kickDrift(p_, dt, set_.gravity, nl_.buildPositions(p_), halfSkin2);
     if (set_.afterDrift) set_.afterDrift();
+    collective_.apply(p_);
     if (moved || nl_.needsRebuild(p_, n)) rebuildLists();   // ghosts checked here
     computeForces(ForcePass::step, n);
     kickHeat(p_, dt, set_.gravity, integrator_);

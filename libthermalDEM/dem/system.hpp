@@ -20,6 +20,7 @@
 //   v += dt/2 (...) as above;  omega likewise;  T advanced by the selected integrator.
 #pragma once
 
+#include "thermalDEM/dem/collectiveResponse.hpp"
 #include "thermalDEM/dem/contactHistory.hpp"
 #include "thermalDEM/dem/contactPass.hpp"
 #include "thermalDEM/dem/energyLedger.hpp"
@@ -115,6 +116,18 @@ public:
     };
     CouplingFields coupling();
 
+    // The fluid's response to the collective motion of each cell's particles over the DEM
+    // steps of one coupling step (dem/collectiveResponse.hpp): group[i] the cell of owned
+    // particle i (-1: none), r[i] = (1 - alpha_i)/alpha_i. Call after the coupling fields are
+    // set and before run(); ends with endCollectiveResponse() or the next begin.
+    void beginCollectiveResponse(std::vector<long> group, std::vector<double> r)
+    {
+        collective_.begin(p_, std::move(group), std::move(r));
+    }
+    void endCollectiveResponse() { collective_.end(); }
+    // Its stability limit on the DEM step [s] (infinite without a response)
+    double collectiveStableStep() const { return collective_.stableStep(p_); }
+
     // What the fluid takes: fluidImpulse [N s] and fluidHeat [J] of every particle (owned,
     // then ghosts) accumulated since the last call, zeroed here. Replaces reading
     // P.fluidImpulse, P.fluidHeat then resetExchange().
@@ -181,6 +194,7 @@ private:
     WallContacts walls_;
     ReleaseCheck release_;
     EnergyLedger ledger_;
+    CollectiveResponse collective_;
     ConductionCorrection correction_ = ConductionCorrection::none;
     TemperatureIntegrator integrator_ = TemperatureIntegrator::explicitEuler;
     std::vector<double> sumH_;                  // conductance sum per particle at set-up [W/K]

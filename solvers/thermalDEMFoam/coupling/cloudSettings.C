@@ -126,6 +126,8 @@ Foam::cloudSettings Foam::readCloudSettings(const dictionary& d, const vector& g
     }
     r.add("demDeltaT", s.demDeltaT, true);
     s.alphaMin = r.get<scalar>("alphaMin", 0.2);
+    s.collectiveResponse = r.get<bool>("collectiveResponse", true);
+    s.allowUnstableCoupling = r.get<bool>("allowUnstableCoupling", false);
     // frozen: particles held where they are (a fixed porous bed); exchange still computed
     {
         const dictionary& pd = d.subDict("particles");

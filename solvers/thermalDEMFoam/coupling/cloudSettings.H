@@ -44,6 +44,9 @@ struct cloudSettings
     scalar demDeltaT = 0;       // [s]
     scalar alphaMin = 0;        // the run stops below this fluid fraction
     bool frozen = false;        // particles held in place (a fixed porous bed)
+    bool collectiveResponse = true; // the fluid's response to a cell's collective motion
+                                    // at every DEM step (dem/collectiveResponse.hpp)
+    bool allowUnstableCoupling = false; // run on above the coupling limit (couplingLimit.H)
     exchangeModels exchange;
     thermalDEM::exchange::CellMapping mapping = nullptr;
     particleVoidFractionModel particleVoidFraction;

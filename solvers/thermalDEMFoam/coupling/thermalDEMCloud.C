@@ -115,6 +115,10 @@ Foam::thermalDEMCloud::thermalDEMCloud
     );
     locator_.reset(new particleLocator(mesh_));
     settings_ = readCloudSettings(dict_(), g_);
+    couplingLimit_.reset
+    (
+        new couplingLimit(settings_.collectiveResponse, settings_.allowUnstableCoupling)
+    );
     checkSubSteps(mesh_.time().deltaTValue());
     if (stop_.requested()) return;
     buildSystem();
@@ -279,7 +283,20 @@ std::vector<thermalDEM::Vec3> Foam::thermalDEMCloud::moveParticles(scalar dt)
     clock_.start(phaseClock::DEM);
     if (!settings_.frozen)
     {
+        if (settings_.collectiveResponse)
+        {
+            // the fluid follows each cell's collective motion at every DEM step
+            const std::size_t n = sys_->view().nOwned;
+            std::vector<long> group(values_.cell.begin(), values_.cell.begin() + n);
+            std::vector<double> r(n);
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                r[i] = (1 - values_.eps[i])/values_.eps[i];
+            }
+            sys_->beginCollectiveResponse(std::move(group), std::move(r));
+        }
         sys_->run(nSubSteps_);
+        sys_->endCollectiveResponse();
     }
     else
     {
@@ -302,6 +319,11 @@ void Foam::thermalDEMCloud::prepare(scalar dt)
     voidFraction();
     if (stop_.requested()) return;
     exchangeCoefficients(dt);
+    if (!settings_.frozen)
+    {
+        couplingLimit_->assess(sys_->view(), values_.eps);
+        couplingLimit_->check(dt, settings_.demDeltaT, stop_, dict_());
+    }
 }
 
 

@@ -51,6 +51,7 @@ Description
 
 #include "cloudReport.H"
 #include "cloudSettings.H"
+#include "couplingLimit.H"
 #include "fluidParticleExchange.H"
 #include "particleCellMap.H"
 #include "particleCouplingValues.H"
@@ -96,6 +97,7 @@ private:
     std::unique_ptr<migration> migration_;
     std::unique_ptr<particleCellMap> cellMap_;
     std::unique_ptr<fluidParticleExchange> exchange_;
+    std::unique_ptr<couplingLimit> couplingLimit_;
     particleCouplingValues values_;     // per owned particle, beside the DEM's arrays
 
     // Cell fields
@@ -144,6 +146,12 @@ public:
     //  stops with the request's message (stopRun.H)
     bool stopRequested() const { return stop_.requested(); }
     const runStop& stopRequest() const { return stop_; }
+
+    //- The largest CFD step the fluid-particle coupling allows [s] (couplingLimit.H)
+    scalar couplingDeltaT() const
+    {
+        return couplingLimit_ ? couplingLimit_->maxDeltaT() : GREAT;
+    }
 
     //- Write the particles in OpenFOAM's lagrangian format (at write times)
     void writeParticles() const;
