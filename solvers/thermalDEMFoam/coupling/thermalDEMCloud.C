@@ -119,9 +119,13 @@ Foam::thermalDEMCloud::thermalDEMCloud
     (
         new couplingLimit(settings_.collectiveResponse, settings_.allowUnstableCoupling)
     );
-    checkSubSteps(mesh_.time().deltaTValue());
-    if (stop_.requested()) return;
+    steps_.reset(new stepChoice(settings_.demStep));
+    adjustTimeStep_ = mesh_.time().controlDict().getOrDefault<bool>("adjustTimeStep", false);
     buildSystem();
+    setStepLimit();
+    // with adjustTimeStep the solver chooses the first step (chooseDeltaT)
+    if (!adjustTimeStep_) checkSubSteps(mesh_.time().deltaTValue());
+    if (stop_.requested()) return;
 
     // Initial state: void fraction and coefficients for the first step
     locate();
@@ -176,24 +180,78 @@ void Foam::thermalDEMCloud::buildSystem()
     const auto& P = sys_->view();
     values_.cell.assign(P.size(), -1);
     Info<< "thermalDEM: " << P.nOwned << " particles, " << sys_->meshes().size()
-        << " wall patches, demDeltaT " << settings_.demDeltaT << nl << endl;
+        << " wall patches" << nl << endl;
+}
+
+
+void Foam::thermalDEMCloud::setStepLimit()
+{
+    // the same limit on every rank: the smallest, named by the rank that has it
+    const thermalDEM::StabilityReport& r = sys_->stability();
+    const scalar limit = returnReduce(scalar(r.dtLimit), minOp<scalar>());
+    static const wordList bounds({"contact", "Rayleigh", "thermal"});
+    label which = r.dtLimit == limit ? bounds.find(word(r.bound)) : bounds.size();
+    if (which < 0) which = bounds.size();
+    reduce(which, minOp<label>());
+    steps_->setLimit(limit, which < bounds.size() ? bounds[which] : word("none"));
 }
 
 
 void Foam::thermalDEMCloud::checkSubSteps(scalar dt)
 {
-    const scalar ratio = dt/settings_.demDeltaT;
-    nSubSteps_ = label(std::round(ratio));
-    if (nSubSteps_ < 1 || mag(ratio - nSubSteps_) > 1e-6*ratio)
+    const chosenSteps c = steps_->forDeltaT(dt, cfdBound_);
+    if (c.n == 0)
     {
-        const scalar demDt = settings_.demDeltaT;
+        const scalar demDt = c.dem;
         stop_.request(FUNCTION_NAME, [=](Ostream& os)
         {
             os  << "the CFD deltaT " << dt << " is not a whole multiple of demDeltaT "
-                << demDt << " (ratio " << ratio << ")" << nl
-                << "    Set system/controlDict deltaT to n*demDeltaT, with adjustTimeStep no. ";
+                << demDt << " (ratio " << dt/demDt << ")" << nl
+                << "    Set system/controlDict deltaT to n*demDeltaT, or adjustTimeStep yes"
+                << " (the step is then rounded to whole DEM steps), or demSubSteps. ";
         }, &dict_());
+        return;
     }
+    nSubSteps_ = c.n;
+    if (c.dem != sys_->settings().dt)
+    {
+        // each rank checks its own particles; a refusal on any stops every rank
+        std::string what;
+        try
+        {
+            sys_->setTimeStep(c.dem);
+        }
+        catch (const std::exception& err)
+        {
+            what = std::string(": ") + err.what();
+        }
+        if (returnReduce(!what.empty(), orOp<bool>()))
+        {
+            if (what.empty()) what = " by the stability advisor of another rank";
+            stop_.request(FUNCTION_NAME, [=](Ostream& os)
+            {
+                os  << "the DEM step " << c.dem << " = CFD step " << dt << " / " << c.n
+                    << " is refused" << what.c_str() << nl
+                    << "    Use more demSubSteps, a smaller deltaT or maxDeltaT. ";
+            }, &dict_());
+            return;
+        }
+    }
+    steps_->log(c, Info);
+}
+
+
+Foam::scalar Foam::thermalDEMCloud::chooseDeltaT(scalar courant, scalar maxDeltaT)
+{
+    const chosenSteps c = steps_->adjust(courant, maxDeltaT, maxCouplingDeltaT());
+    cfdBound_ = c.cfdBound;
+    return c.cfd;
+}
+
+
+Foam::scalar Foam::thermalDEMCloud::maxCouplingDeltaT() const
+{
+    return couplingLimit_ ? couplingLimit_->maxDeltaT() : GREAT;
 }
 
 
@@ -322,7 +380,7 @@ void Foam::thermalDEMCloud::prepare(scalar dt)
     if (!settings_.frozen)
     {
         couplingLimit_->assess(sys_->view(), values_.eps);
-        couplingLimit_->check(dt, settings_.demDeltaT, stop_, dict_());
+        couplingLimit_->check(dt, sys_->settings().dt, stop_, dict_());
     }
 }
 
