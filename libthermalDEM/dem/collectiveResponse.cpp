@@ -15,12 +15,6 @@ double frozenResponseLimit(double tau, double alpha)
     return -tau * std::log(e);
 }
 
-double collectiveStepLimit(double tau, double alpha)
-{
-    const double a2 = alpha * alpha;
-    if (!(a2 < 1)) return std::numeric_limits<double>::infinity();
-    return 2 * tau * a2 / (1 - a2);
-}
 
 void CollectiveResponse::begin(const Particles& p, std::vector<long> group, std::vector<double> r)
 {
@@ -87,7 +81,7 @@ double CollectiveResponse::stableStep(const Particles& p) const
     {
         const double r = r_[i];
         if (group_[i] < 0 || r <= 0 || p.beta[i] <= 0) continue;
-        dt = std::min(dt, collectiveStepLimit(p.mass[i] / p.beta[i], 1 / (1 + r)));
+        dt = std::min(dt, frozenResponseLimit(p.mass[i] / p.beta[i], 1 / (1 + r)));
     }
     return dt;
 }

@@ -15,8 +15,8 @@
 // for dt > 0.39 m/beta (docs/notes/2026-12-15-coupling-runaway.md).
 //
 // This class applies the response at every DEM step instead: u_f and the force follow the
-// cell's mean velocity, so only the DEM step is explicit in it, stable for
-//     dt_DEM < 2 m alpha^2 / (beta (1 - alpha^2))                (stableStep()).
+// cell's mean velocity, so it is explicit only over the DEM step, with the same bound there:
+//     dt_DEM < -(m/beta) ln(1 - 2 alpha^2)                       (stableStep()).
 // The drag part (du_f) reaches the fluid through the particles' drag impulse; the pressure
 // part is the fluid's own pressure, which its next solve recomputes.
 #pragma once
@@ -33,10 +33,6 @@ namespace thermalDEM {
 // alpha >= 1/sqrt(2). tau = m/beta [s], alpha the particle's fluid fraction [-]. [s]
 double frozenResponseLimit(double tau, double alpha);
 
-// The DEM step limit of the response applied at every DEM step (explicit there):
-// 2 tau alpha^2/(1 - alpha^2); infinite for alpha >= 1. [s]
-double collectiveStepLimit(double tau, double alpha);
-
 class CollectiveResponse
 {
 public:
@@ -52,8 +48,8 @@ public:
     // change, and the pressure part added to f.
     void apply(Particles& p);
 
-    // Smallest 2 m alpha^2 / (beta (1 - alpha^2)) over the owned particles with a response [s]
-    // (infinite without).
+    // Smallest frozenResponseLimit(m/beta, alpha) over the owned particles with a response,
+    // the bound on the DEM step [s] (infinite without).
     double stableStep(const Particles& p) const;
 
 private:

@@ -17,6 +17,8 @@ void Foam::couplingLimit::assess
     {
         if (!(P.beta[i] > 0)) continue;
         const scalar tau = P.mass[i]/P.beta[i];
+        // the same law bounds the CFD step (response frozen over it) and the DEM step
+        // (response applied at every DEM step)
         const scalar f = thermalDEM::frozenResponseLimit(tau, eps[i]);
         if (f < l.frozenResponse)
         {
@@ -24,7 +26,6 @@ void Foam::couplingLimit::assess
             l.alphaFrozen = eps[i];
             l.tauFrozen = tau;
         }
-        l.demStep = min(l.demStep, scalar(thermalDEM::collectiveStepLimit(tau, eps[i])));
     }
     // the binding particle over all ranks: the rank with the smallest limit reports it
     const scalar fMin = returnReduce(l.frozenResponse, minOp<scalar>());
@@ -36,7 +37,7 @@ void Foam::couplingLimit::assess
     reduce(l.alphaFrozen, maxOp<scalar>());
     reduce(l.tauFrozen, maxOp<scalar>());
     l.frozenResponse = fMin;
-    reduce(l.demStep, minOp<scalar>());
+    l.demStep = fMin;
     if (!std::isfinite(l.frozenResponse)) l.frozenResponse = GREAT;
     if (!std::isfinite(l.demStep)) l.demStep = GREAT;
     now_ = l;
@@ -91,8 +92,9 @@ void Foam::couplingLimit::check
         stop.request(FUNCTION_NAME, [=](Ostream& os)
         {
             os  << "demDeltaT " << demDt << " exceeds the coupling limit " << l.demStep
-                << " s = 2 (m/beta) alpha^2/(1 - alpha^2) of the fluid's response to the"
-                << " collective motion of a cell, applied at every DEM step." << nl
+                << " s = -(m/beta) ln(1 - 2 alpha^2) (fluid fraction " << l.alphaFrozen
+                << ", m/beta " << l.tauFrozen << " s) of the fluid's response to the collective"
+                << " motion of a cell, applied at every DEM step." << nl
                 << "    Remedies: a smaller demDeltaT, or allowUnstableCoupling yes. ";
         }, &dict);
     }

@@ -12,8 +12,8 @@ Description
                         over the CFD step: -tau ln(1 - 2 alpha^2), alpha < 0.707
                         (collectiveResponse no)
       DEM step          the response applied at every DEM step is explicit
-                        there: 2 tau alpha^2/(1 - alpha^2) (collectiveResponse
-                        yes, the default)
+                        there, with the same bound on the DEM step
+                        (collectiveResponse yes, the default)
 
     check() refuses the step that exceeds the limit of the selected scheme
     (a stop request naming the limit and the remedies), unless
