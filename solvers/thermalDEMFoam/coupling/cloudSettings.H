@@ -46,6 +46,9 @@ struct cloudSettings
     demStepInput demStep;       // demDeltaT <number> | auto, or demSubSteps N
     scalar alphaMin = 0;        // the run stops below this fluid fraction
     bool frozen = false;        // particles held in place (a fixed porous bed)
+    bool collectiveResponse = true; // the fluid's response to a cell's collective motion
+                                    // at every DEM step (dem/collectiveResponse.hpp)
+    bool allowUnstableCoupling = false; // run on above the coupling limit (couplingLimit.H)
     exchangeModels exchange;
     thermalDEM::exchange::CellMapping mapping = nullptr;
     particleVoidFractionModel particleVoidFraction;

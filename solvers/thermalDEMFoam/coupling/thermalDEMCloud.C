@@ -115,6 +115,10 @@ Foam::thermalDEMCloud::thermalDEMCloud
     );
     locator_.reset(new particleLocator(mesh_));
     settings_ = readCloudSettings(dict_(), g_);
+    couplingLimit_.reset
+    (
+        new couplingLimit(settings_.collectiveResponse, settings_.allowUnstableCoupling)
+    );
     steps_.reset(new stepChoice(settings_.demStep));
     adjustTimeStep_ = mesh_.time().controlDict().getOrDefault<bool>("adjustTimeStep", false);
     buildSystem();
@@ -247,8 +251,7 @@ Foam::scalar Foam::thermalDEMCloud::chooseDeltaT(scalar courant, scalar maxDelta
 
 Foam::scalar Foam::thermalDEMCloud::maxCouplingDeltaT() const
 {
-    // the fluid-particle coupling limit: couplingLimit.C
-    return GREAT;
+    return couplingLimit_ ? couplingLimit_->maxDeltaT() : GREAT;
 }
 
 
@@ -338,7 +341,20 @@ std::vector<thermalDEM::Vec3> Foam::thermalDEMCloud::moveParticles(scalar dt)
     clock_.start(phaseClock::DEM);
     if (!settings_.frozen)
     {
+        if (settings_.collectiveResponse)
+        {
+            // the fluid follows each cell's collective motion at every DEM step
+            const std::size_t n = sys_->view().nOwned;
+            std::vector<long> group(values_.cell.begin(), values_.cell.begin() + n);
+            std::vector<double> r(n);
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                r[i] = (1 - values_.eps[i])/values_.eps[i];
+            }
+            sys_->beginCollectiveResponse(std::move(group), std::move(r));
+        }
         sys_->run(nSubSteps_);
+        sys_->endCollectiveResponse();
     }
     else
     {
@@ -361,6 +377,11 @@ void Foam::thermalDEMCloud::prepare(scalar dt)
     voidFraction();
     if (stop_.requested()) return;
     exchangeCoefficients(dt);
+    if (!settings_.frozen)
+    {
+        couplingLimit_->assess(sys_->view(), values_.eps);
+        couplingLimit_->check(dt, sys_->settings().dt, stop_, dict_());
+    }
 }
 
 

@@ -51,6 +51,7 @@ Description
 
 #include "cloudReport.H"
 #include "cloudSettings.H"
+#include "couplingLimit.H"
 #include "fluidParticleExchange.H"
 #include "particleCellMap.H"
 #include "particleCouplingValues.H"
@@ -99,6 +100,7 @@ private:
     std::unique_ptr<migration> migration_;
     std::unique_ptr<particleCellMap> cellMap_;
     std::unique_ptr<fluidParticleExchange> exchange_;
+    std::unique_ptr<couplingLimit> couplingLimit_;
     particleCouplingValues values_;     // per owned particle, beside the DEM's arrays
 
     // Cell fields
