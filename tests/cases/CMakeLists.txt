@@ -35,7 +35,7 @@ thermalDEM_add_case_test(wallHeatTransfer
 # bad input: each variant must stop with a message naming what is wrong (badInput.sh)
 foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedModelCoeffs
         unknownParticleVoidFraction badRestitution demStepAboveLimit cfdStepNotMultiple
-        bothDEMStepKeywords subStepsAboveLimit
+        bothDEMStepKeywords subStepsAboveLimit couplingStepAboveLimit
         particleOutsideMesh missingWallEntry porosityBelowFloor)
     thermalDEM_add_case_test(badInput.${variant}
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})

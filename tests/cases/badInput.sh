@@ -41,6 +41,13 @@ subStepsAboveLimit)
     # 2 sub-steps of the 1 ms CFD step: 0.5 ms, far above the contact limit
     sed -i 's/^demDeltaT       5e-6;/demSubSteps     2;/' $props
     expect=("DEM step 0.0005" "is refused" "contact time" "demSubSteps") ;;
+couplingStepAboveLimit)
+    # the earlier coupling (the fluid's response frozen over the CFD step) with a 20 ms step:
+    # above its limit -(m/beta) ln(1 - 2 alpha^2), 8.05 ms for the densest cell at the start
+    # (alpha 0.476, m/beta 13.3 ms): refused before the first step
+    sed -i 's/^dragModel       BrownLawler;/dragModel       BrownLawler;\ncollectiveResponse no;/' $props
+    sed -i 's/^deltaT          1e-3;/deltaT          2e-2;/; s/^writeInterval .*/writeInterval   0.1;/' system/controlDict
+    expect=("exceeds the coupling limit" "0.00805" "collectiveResponse yes" "allowUnstableCoupling" "Nothing was written" "thermalDEMProperties") ;;
 cfdStepNotMultiple)
     sed -i 's/^deltaT          1e-3;/deltaT          1.0001e-3;/' system/controlDict
     expect=("not a whole multiple of demDeltaT" "0.0010001" "controlDict deltaT") ;;

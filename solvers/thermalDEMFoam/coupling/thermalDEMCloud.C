@@ -133,6 +133,19 @@ Foam::thermalDEMCloud::thermalDEMCloud
     voidFraction();
     if (stop_.requested()) return;
 
+    // The coupling limits of the initial state: a CFD step above them is refused before the
+    // first step, and an adjustable step is capped from the first (the coefficients computed
+    // here are computed again by the first step's prepare())
+    if (!settings_.frozen)
+    {
+        const auto& P = sys_->view();
+        const scalar dt = mesh_.time().deltaTValue();
+        exchange_->coefficients(P, sys_->coupling(), cellMap_->atParticles(U_, P.nOwned), values_, dt);
+        couplingLimit_->assess(P, values_.eps);
+        if (!adjustTimeStep_) couplingLimit_->check(dt, sys_->settings().dt, stop_, dict_());
+        if (stop_.requested()) return;
+    }
+
     // A restart continues the coupling where it stopped: the fluid fraction the last step
     // used (the old time of the next) and the drag impulses it deposited
     cloudIO::readIfPresent(alpha_);
