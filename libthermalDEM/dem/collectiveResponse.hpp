@@ -40,7 +40,7 @@ public:
     // r[i] = (1 - alpha_i)/alpha_i >= 0 its displacement ratio. The cells' mean velocities and
     // the particles' uFluid now are the reference. Throws InputError on sizes or values.
     void begin(const Particles& p, std::vector<long> group, std::vector<double> r);
-    // No response (the default).
+    // End the response (a System starts without one; the solver begins one per CFD step).
     void end() { group_.clear(); }
     bool active() const { return !group_.empty(); }
 

@@ -73,25 +73,42 @@ void Foam::couplingLimit::check
         if (l.demStep < GREAT) Info<< l.demStep << " s"; else Info<< "none";
         Info<< (response_ ? "   <- applies" : "") << nl << endl;
     }
-    if (allowUnstable_) return;
+    const bool above =
+        (!response_ && dt > l.frozenResponse) || (response_ && demDt > l.demStep);
+    if (allowUnstable_)
+    {
+        // run on, but say so (once per run, and whenever the step passes the limit again)
+        if (above && !warned_)
+        {
+            const scalar step = response_ ? demDt : dt;
+            const scalar lim = response_ ? l.demStep : l.frozenResponse;
+            WarningInFunction
+                << "allowUnstableCoupling yes: the " << (response_ ? "DEM" : "CFD")
+                << " step " << step << " s is " << step/lim << " x the coupling limit "
+                << lim << " s" << nl << endl;
+        }
+        warned_ = above;
+        return;
+    }
     if (!response_ && dt > l.frozenResponse)
     {
         stop.request(FUNCTION_NAME, [=](Ostream& os)
         {
-            os  << "the CFD deltaT " << dt << " exceeds the coupling limit "
+            os  << "the CFD deltaT " << dt << " s exceeds the coupling limit "
                 << l.frozenResponse << " s = -(m/beta) ln(1 - 2 alpha^2) at the particle with"
                 << " fluid fraction " << l.alphaFrozen << " and m/beta " << l.tauFrozen
                 << " s: with collectiveResponse no the collective motion of its cell grows"
                 << " from step to step." << nl
                 << "    Remedies: collectiveResponse yes (the default), a CFD deltaT <= "
-                << l.frozenResponse << ", or allowUnstableCoupling yes. ";
+                << l.frozenResponse << " s (or adjustTimeStep yes, which keeps under it), or"
+                << " allowUnstableCoupling yes. ";
         }, &dict);
     }
     else if (response_ && demDt > l.demStep)
     {
         stop.request(FUNCTION_NAME, [=](Ostream& os)
         {
-            os  << "demDeltaT " << demDt << " exceeds the coupling limit " << l.demStep
+            os  << "the DEM step " << demDt << " s exceeds the coupling limit " << l.demStep
                 << " s = -(m/beta) ln(1 - 2 alpha^2) (fluid fraction " << l.alphaFrozen
                 << ", m/beta " << l.tauFrozen << " s) of the fluid's response to the collective"
                 << " motion of a cell, applied at every DEM step." << nl

@@ -17,7 +17,10 @@ Description
 
     check() refuses the step that exceeds the limit of the selected scheme
     (a stop request naming the limit and the remedies), unless
-    allowUnstableCoupling is set; the first check prints both limits.
+    allowUnstableCoupling is set (then a warning with the ratio); the limits
+    are assessed and checked at start-up and at every CFD step, and printed
+    once. Both are the same law, -tau ln(1 - 2 alpha^2): one bounds the CFD
+    step, the other the DEM step, depending on the scheme.
 \*---------------------------------------------------------------------------*/
 #ifndef couplingLimit_H
 #define couplingLimit_H
@@ -50,6 +53,7 @@ private:
     const bool allowUnstable_;      // allowUnstableCoupling
     limits now_;
     bool printed_ = false;
+    bool warned_ = false;           // the last check was above the limit (allowUnstableCoupling)
 
 public:
 
