@@ -30,12 +30,22 @@ void CollectiveResponse::begin(const Particles& p, std::vector<long> group, std:
                              "(1 - alpha)/alpha, finite and >= 0");
         nGroups = std::max(nGroups, group[i] + 1);
     }
+    // the cells holding particles, numbered 0..k-1: the per-step sums touch only those
+    std::vector<long> compact(nGroups, -1);
+    long k = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (group[i] < 0) continue;
+        long& c = compact[group[i]];
+        if (c < 0) c = k++;
+        group[i] = c;
+    }
     group_ = std::move(group);
     r_ = std::move(r);
-    if (n == 0 || nGroups == 0) { group_.clear(); return; }
+    if (n == 0 || k == 0) { group_.clear(); return; }
     u0_.assign(p.uFluid.begin(), p.uFluid.begin() + n);
-    momentum_.assign(nGroups, Vec3{});
-    mass_.assign(nGroups, 0.0);
+    momentum_.assign(k, Vec3{});
+    mass_.assign(k, 0.0);
     means(p, mean0_);
 }
 
