@@ -8,11 +8,11 @@ using namespace thermalDEM::test;
 
 namespace {
 
-// Elastic sphere dropped on an elastic plane at 1 m/s.
-System dropOnPlane(double dt, bool allowUnstable, double maxImpactSpeed = 1.0)
+// Sphere dropped on a plane of its material at 1 m/s (restitution e; 1: elastic).
+System dropOnPlane(double dt, bool allowUnstable, double maxImpactSpeed = 1.0, double e = 1.0)
 {
     MaterialTable mats;
-    mats.add(material("soft", 1e7, 0.3, 2500, 1.0, 0.0));
+    mats.add(material("soft", 1e7, 0.3, 2500, e, 0.0));
     DEMSettings s = quietSettings(dt);
     s.allowUnstableTimeStep = allowUnstable;
     s.maxImpactSpeed = maxImpactSpeed;
@@ -167,19 +167,7 @@ TEST(Stability, reassessAfterCouplingFieldsChange)
 // t_c/20), named as the contact limit; the impact then realises e = 0.9 to 1e-3.
 TEST(Stability, zeroDtTakesTheLimitThatHoldsTheRestitution)
 {
-    MaterialTable mats;
-    mats.add(material("soft", 1e7, 0.3, 2500, 0.9, 0.0));
-    DEMSettings s = quietSettings(0);
-    s.maxImpactSpeed = 1.0;
-    System sys(mats, s);
-    ParticleInit p;
-    p.radius = 1e-3;
-    p.x = {0, 0, 1.001e-3};
-    p.v = {0, 0, -1.0};
-    sys.addParticle(p);
-    PlaneWall w;
-    w.name = "floor";
-    sys.addWall(w);
+    System sys = dropOnPlane(0, false, 1.0, 0.9);
     sys.initialise();
     const auto& r = sys.stability();
     EXPECT_EQ(sys.settings().dt, r.dtLimit);
