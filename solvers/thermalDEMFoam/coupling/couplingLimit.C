@@ -17,29 +17,24 @@ void Foam::couplingLimit::assess
     {
         if (!(P.beta[i] > 0)) continue;
         const scalar tau = P.mass[i]/P.beta[i];
-        // the same law bounds the CFD step (response frozen over it) and the DEM step
-        // (response applied at every DEM step)
         const scalar f = thermalDEM::frozenResponseLimit(tau, eps[i]);
-        if (f < l.frozenResponse)
+        if (f < l.limit)
         {
-            l.frozenResponse = f;
-            l.alphaFrozen = eps[i];
-            l.tauFrozen = tau;
+            l.limit = f;
+            l.alpha = eps[i];
+            l.tau = tau;
         }
     }
     // the binding particle over all ranks: the rank with the smallest limit reports it
-    const scalar fMin = returnReduce(l.frozenResponse, minOp<scalar>());
-    if (l.frozenResponse != fMin)
+    const scalar fMin = returnReduce(l.limit, minOp<scalar>());
+    if (l.limit != fMin)
     {
-        l.alphaFrozen = -GREAT;
-        l.tauFrozen = -GREAT;
+        l.alpha = -GREAT;
+        l.tau = -GREAT;
     }
-    reduce(l.alphaFrozen, maxOp<scalar>());
-    reduce(l.tauFrozen, maxOp<scalar>());
-    l.frozenResponse = fMin;
-    l.demStep = fMin;
-    if (!std::isfinite(l.frozenResponse)) l.frozenResponse = GREAT;
-    if (!std::isfinite(l.demStep)) l.demStep = GREAT;
+    reduce(l.alpha, maxOp<scalar>());
+    reduce(l.tau, maxOp<scalar>());
+    l.limit = std::isfinite(fMin) ? fMin : GREAT;
     now_ = l;
 }
 
@@ -53,64 +48,60 @@ void Foam::couplingLimit::check
 )
 {
     const limits l = now_;
+    const word which = response_ ? "DEM" : "CFD";
+    const scalar step = response_ ? demDt : dt;
     if (!printed_)
     {
         printed_ = true;
-        Info<< "thermalDEM: coupling limits (collectiveResponse "
-            << (response_ ? "yes" : "no") << ")" << nl
-            << "    CFD step, fluid response frozen over it   ";
-        if (l.frozenResponse < GREAT)
+        Info<< "thermalDEM: coupling limit on the " << which << " step (collectiveResponse "
+            << (response_ ? "yes: the fluid's response at every DEM step" :
+                "no: the fluid's response frozen over the CFD step") << ") ";
+        if (l.limit < GREAT)
         {
-            Info<< l.frozenResponse << " s (alpha " << l.alphaFrozen << ", m/beta "
-                << l.tauFrozen << " s)";
+            Info<< l.limit << " s = -(m/beta) ln(1 - 2 alpha^2) (alpha " << l.alpha
+                << ", m/beta " << l.tau << " s)";
         }
         else
         {
             Info<< "none (every fluid fraction >= 0.707)";
         }
-        Info<< (response_ ? "" : "   <- applies") << nl
-            << "    DEM step, response at every DEM step      ";
-        if (l.demStep < GREAT) Info<< l.demStep << " s"; else Info<< "none";
-        Info<< (response_ ? "   <- applies" : "") << nl << endl;
+        Info<< nl << endl;
     }
-    const bool above =
-        (!response_ && dt > l.frozenResponse) || (response_ && demDt > l.demStep);
+    const bool above = step > l.limit;
     if (allowUnstable_)
     {
         // run on, but say so (once per run, and whenever the step passes the limit again)
         if (above && !warned_)
         {
-            const scalar step = response_ ? demDt : dt;
-            const scalar lim = response_ ? l.demStep : l.frozenResponse;
             WarningInFunction
-                << "allowUnstableCoupling yes: the " << (response_ ? "DEM" : "CFD")
-                << " step " << step << " s is " << step/lim << " x the coupling limit "
-                << lim << " s" << nl << endl;
+                << "allowUnstableCoupling yes: the " << which << " step " << step << " s is "
+                << step/l.limit << " x the coupling limit " << l.limit << " s" << nl << endl;
         }
         warned_ = above;
         return;
     }
-    if (!response_ && dt > l.frozenResponse)
+    if (!above) return;
+    if (!response_)
     {
         stop.request(FUNCTION_NAME, [=](Ostream& os)
         {
             os  << "the CFD deltaT " << dt << " s exceeds the coupling limit "
-                << l.frozenResponse << " s = -(m/beta) ln(1 - 2 alpha^2) at the particle with"
-                << " fluid fraction " << l.alphaFrozen << " and m/beta " << l.tauFrozen
+                << l.limit << " s = -(m/beta) ln(1 - 2 alpha^2) at the particle with"
+                << " fluid fraction " << l.alpha << " and m/beta " << l.tau
                 << " s: with collectiveResponse no the collective motion of its cell grows"
                 << " from step to step." << nl
                 << "    Remedies: collectiveResponse yes (the default), a CFD deltaT <= "
-                << l.frozenResponse << " s (or adjustTimeStep yes, which keeps under it), or"
+                << l.limit << " s (or adjustTimeStep yes, which keeps under it), or"
                 << " allowUnstableCoupling yes. ";
         }, &dict);
     }
-    else if (response_ && demDt > l.demStep)
+    else
     {
         stop.request(FUNCTION_NAME, [=](Ostream& os)
         {
-            os  << "the DEM step " << demDt << " s exceeds the coupling limit " << l.demStep
-                << " s = -(m/beta) ln(1 - 2 alpha^2) (fluid fraction " << l.alphaFrozen
-                << ", m/beta " << l.tauFrozen << " s) of the fluid's response to the collective"
+            os  << "the DEM step " << demDt << " s exceeds the coupling limit " << l.limit
+                << " s = -(m/beta) ln(1 - 2 alpha^2) (fluid fraction " << l.alpha
+                << ", m/beta " << l.tau << " s) of the fluid's response to the collective"
                 << " motion of a cell, applied at every DEM step." << nl
                 << "    Remedies: a smaller demDeltaT, or allowUnstableCoupling yes. ";
         }, &dict);

@@ -3,24 +3,20 @@ Class
     Foam::couplingLimit
 
 Description
-    The time-step limits of the fluid-particle coupling, from the particles'
-    drag relaxation time tau = m/beta and fluid fraction alpha (the laws:
-    libthermalDEM/dem/collectiveResponse.hpp), over all ranks:
+    The time-step limit of the fluid-particle coupling, from the particles'
+    drag relaxation time tau = m/beta and fluid fraction alpha, over all
+    ranks: -tau ln(1 - 2 alpha^2) for alpha < 0.707, none above (the law and
+    its derivation: libthermalDEM/dem/collectiveResponse.hpp). It bounds
 
-      frozen response   the CFD step at which the collective mode of a dense
-                        cell grows when the fluid's response to it is frozen
-                        over the CFD step: -tau ln(1 - 2 alpha^2), alpha < 0.707
-                        (collectiveResponse no)
-      DEM step          the response applied at every DEM step is explicit
-                        there, with the same bound on the DEM step
+      the CFD step      when the fluid's response to a dense cell's collective
+                        motion is frozen over it (collectiveResponse no)
+      the DEM step      when the response is applied at every DEM step
                         (collectiveResponse yes, the default)
 
-    check() refuses the step that exceeds the limit of the selected scheme
-    (a stop request naming the limit and the remedies), unless
-    allowUnstableCoupling is set (then a warning with the ratio); the limits
-    are assessed and checked at start-up and at every CFD step, and printed
-    once. Both are the same law, -tau ln(1 - 2 alpha^2): one bounds the CFD
-    step, the other the DEM step, depending on the scheme.
+    check() refuses a step above it (a stop request naming the limit and the
+    remedies), unless allowUnstableCoupling is set (then a warning with the
+    ratio); the limit is assessed and checked at start-up and at every CFD
+    step, and printed once.
 \*---------------------------------------------------------------------------*/
 #ifndef couplingLimit_H
 #define couplingLimit_H
@@ -41,10 +37,9 @@ public:
 
     struct limits
     {
-        scalar frozenResponse = GREAT;  // [s]
-        scalar demStep = GREAT;         // [s]
-        scalar alphaFrozen = 1;         // the binding particle's fluid fraction (frozen)
-        scalar tauFrozen = GREAT;       // and its m/beta [s]
+        scalar limit = GREAT;           // [s]
+        scalar alpha = 1;               // the binding particle's fluid fraction
+        scalar tau = GREAT;             // and its m/beta [s]
     };
 
 private:
@@ -69,7 +64,7 @@ public:
     const limits& current() const { return now_; }
 
     //- The largest CFD step the coupling allows (GREAT with the response on) [s]
-    scalar maxDeltaT() const { return response_ ? GREAT : now_.frozenResponse; }
+    scalar maxDeltaT() const { return response_ ? GREAT : now_.limit; }
 
     //- Refuse (stop request) a CFD step dt or DEM step demDt above the selected scheme's
     //  limit; prints the limits the first time

@@ -133,7 +133,7 @@ Foam::thermalDEMCloud::thermalDEMCloud
     voidFraction();
     if (stop_.requested()) return;
 
-    // The coupling limits of the initial state: a CFD step above them is refused before the
+    // The coupling limit of the initial state: a step above it is refused before the
     // first step, and an adjustable step is capped from the first (the coefficients computed
     // here are computed again by the first step's prepare())
     if (!settings_.frozen)
