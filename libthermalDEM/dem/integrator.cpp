@@ -1,11 +1,38 @@
 #include "thermalDEM/dem/integrator.hpp"
 
+#include <limits>
+
 namespace thermalDEM {
 
 namespace {
 
+// Size the weights for n particles and forget them all when the step changed.
+void prepare(RelaxWeights& w, std::size_t n, double h, double dt)
+{
+    if (w.h != h || w.dt != dt || w.k.size() < n)
+    {
+        const double nan = std::numeric_limits<double>::quiet_NaN();   // never equal: recompute
+        w.k.assign(n, nan); w.kickW.assign(n, 0);
+        w.g.assign(n, nan); w.heatW.assign(n, 0);
+        w.h = h; w.dt = dt;
+    }
+}
+
+// h phi(k h) of particle i, from the store when its rate is the one it was computed from.
+inline double kickWeight(RelaxWeights& w, std::size_t i, double k, double h)
+{
+    if (w.k[i] != k) { w.k[i] = k; w.kickW[i] = h * relaxWeight(k * h); }
+    return w.kickW[i];
+}
+
+inline double heatWeight(RelaxWeights& w, std::size_t i, double g, double dt)
+{
+    if (w.g[i] != g) { w.g[i] = g; w.heatW[i] = dt * relaxWeight(g * dt); }
+    return w.heatW[i];
+}
+
 // Half kick of particle i: v += h (f/m + g), drag exactly; omega += h torque/I.
-inline void kick(Particles& p, std::size_t i, double h, const Vec3& g)
+inline void kick(Particles& p, std::size_t i, double h, const Vec3& g, RelaxWeights& w)
 {
     const double im = p.invMass[i];
     const Vec3 a = im * p.f[i] + g;
@@ -18,7 +45,7 @@ inline void kick(Particles& p, std::size_t i, double h, const Vec3& g)
     {
         // dv/dt = a + k (u_f - v), k = beta/m, integrated exactly over h with a frozen.
         const double k = b * im;
-        const Vec3 dv = (h * relaxWeight(k * h)) * (a + k * (p.uFluid[i] - p.v[i]));
+        const Vec3 dv = kickWeight(w, i, k, h) * (a + k * (p.uFluid[i] - p.v[i]));
         p.v[i] += dv;
         p.fluidImpulse[i] += p.mass[i] * dv - h * (p.f[i] + p.mass[i] * g);
     }
@@ -26,7 +53,8 @@ inline void kick(Particles& p, std::size_t i, double h, const Vec3& g)
 }
 
 // Temperature of particle i over dt with the heat rate Q of this step.
-inline void heat(Particles& p, std::size_t i, double dt, TemperatureIntegrator integrator)
+inline void heat(Particles& p, std::size_t i, double dt, TemperatureIntegrator integrator,
+                 RelaxWeights& w)
 {
     if (integrator == TemperatureIntegrator::explicitEuler)
     {
@@ -40,7 +68,7 @@ inline void heat(Particles& p, std::size_t i, double dt, TemperatureIntegrator i
         // m c dT/dt = Q + hS (T_f - T): exact for the linear convective relaxation, Q frozen.
         const double ic = p.invHeatCapacity[i];
         const double gr = p.hS[i] * ic;
-        const double dT = dt * relaxWeight(gr * dt) * (p.Q[i] * ic + gr * (p.TFluid[i] - p.T[i]));
+        const double dT = heatWeight(w, i, gr, dt) * (p.Q[i] * ic + gr * (p.TFluid[i] - p.T[i]));
         p.T[i] += dT;
         p.fluidHeat[i] += dT / ic - dt * p.Q[i];
     }
@@ -57,15 +85,17 @@ const Selector<TemperatureIntegrator>& temperatureIntegrators()
     return s;
 }
 
-bool kickDrift(Particles& p, double dt, const Vec3& gravity, const Vec3* xBuild, double halfSkin2)
+bool kickDrift(Particles& p, double dt, const Vec3& gravity, const Vec3* xBuild, double halfSkin2,
+               RelaxWeights& w)
 {
     const double h = 0.5 * dt;
     const Vec3 g = gravity;
     bool moved = xBuild == nullptr;
     const std::size_t n = p.nOwned;
+    prepare(w, n, h, dt);
     for (std::size_t i = 0; i < n; ++i)
     {
-        kick(p, i, h, g);
+        kick(p, i, h, g, w);
         p.x[i] += dt * p.v[i];
         if (xBuild) moved |= norm2(p.x[i] - xBuild[i]) > halfSkin2;
         // the old forces are used up: start this step's sums
@@ -76,15 +106,17 @@ bool kickDrift(Particles& p, double dt, const Vec3& gravity, const Vec3* xBuild,
     return moved;
 }
 
-void kickHeat(Particles& p, double dt, const Vec3& gravity, TemperatureIntegrator integrator)
+void kickHeat(Particles& p, double dt, const Vec3& gravity, TemperatureIntegrator integrator,
+              RelaxWeights& w)
 {
     const double h = 0.5 * dt;
     const Vec3 g = gravity;
     const std::size_t n = p.nOwned;
+    prepare(w, n, h, dt);
     for (std::size_t i = 0; i < n; ++i)
     {
-        kick(p, i, h, g);
-        heat(p, i, dt, integrator);
+        kick(p, i, h, g, w);
+        heat(p, i, dt, integrator, w);
     }
 }
 

@@ -13,6 +13,8 @@
 #include "thermalDEM/dem/particles.hpp"
 #include "thermalDEM/common/vec3.hpp"
 
+#include <vector>
+
 namespace thermalDEM {
 
 enum class TemperatureIntegrator { explicitEuler, exponential };
@@ -27,13 +29,27 @@ inline double relaxWeight(double z)
     return z < 1e-8 ? 1 - 0.5 * z : -std::expm1(-z) / z;
 }
 
+// The exact-integration weights of the owned particles, kept from step to step: the drag rate
+// k = beta/m and the convective rate g = hS/(m c_p) are frozen over a coupling step, so the
+// exponentials of a half kick, h phi(k h), and of a temperature step, dt phi(g dt), are the
+// same for all its DEM steps. Each weight is stored with the rate and step it was computed
+// from and recomputed when either differs (a new coupling step, a new dt, a reordering): the
+// result is bit for bit that of computing it every step.
+struct RelaxWeights
+{
+    std::vector<double> k, kickW, g, heatW;
+    double h = 0, dt = 0;
+};
+
 // First half kick and drift of the owned particles; returns true when one of them moved more
 // than half the skin (squared distance > halfSkin2) from its position in xBuild (nullptr: no
 // positions to compare with, returns true).
-bool kickDrift(Particles& p, double dt, const Vec3& gravity, const Vec3* xBuild, double halfSkin2);
+bool kickDrift(Particles& p, double dt, const Vec3& gravity, const Vec3* xBuild, double halfSkin2,
+               RelaxWeights& w);
 
 // Second half kick and the temperature update of the owned particles.
-void kickHeat(Particles& p, double dt, const Vec3& gravity, TemperatureIntegrator integrator);
+void kickHeat(Particles& p, double dt, const Vec3& gravity, TemperatureIntegrator integrator,
+              RelaxWeights& w);
 
 // A step of dt of the owned particles held in place (a frozen bed): nothing moves; the drag
 // impulse they resist with, fluidImpulse = beta dt (uFluid - v) [N s], and the temperature

@@ -144,12 +144,13 @@ void System::step()
     const std::size_t n = p_.nOwned;
     // First half kick and drift in one pass, with the skin check of the owned particles.
     const double halfSkin2 = 0.25 * set_.skin * set_.skin;        // (skin/2)^2
-    const bool moved = kickDrift(p_, dt, set_.gravity, nl_.buildPositions(p_), halfSkin2);
+    const bool moved = kickDrift(p_, dt, set_.gravity, nl_.buildPositions(p_), halfSkin2,
+                                 relax_);
     if (set_.afterDrift) set_.afterDrift();
     collective_.apply(p_);
     if (moved || nl_.needsRebuild(p_, n)) rebuildLists();   // ghosts checked here
     computeForces(ForcePass::step, n);
-    kickHeat(p_, dt, set_.gravity, integrator_);
+    kickHeat(p_, dt, set_.gravity, integrator_, relax_);
     time_ += dt;
     ++steps_;
 }

@@ -201,6 +201,7 @@ private:
     ReleaseCheck release_;
     EnergyLedger ledger_;
     CollectiveResponse collective_;
+    RelaxWeights relax_;                        // integrator weights kept over a coupling step
     ConductionCorrection correction_ = ConductionCorrection::none;
     TemperatureIntegrator integrator_ = TemperatureIntegrator::explicitEuler;
     std::vector<double> sumH_;                  // conductance sum per particle at set-up [W/K]
