@@ -9,12 +9,18 @@
 
 namespace thermalDEM {
 
+// The Verlet skin when none is given [m]: 0.4 r_max. A list build costs about as much as
+// several steps of contacts, and a particle may move skin/2 before the next: on the flagship
+// fluidized bed (2244 spheres of 1.5 mm, DEM step 5e-6 s) 0.4 r_max took 13 % less DEM time
+// than 0.1 r_max, and 0.8 r_max no less than 0.4 r_max (docs/notes/2026-12-15-dem-phase.md).
+inline double defaultSkin(double rMax) { return 0.4 * rMax; }
+
 struct DEMSettings
 {
     double dt = 0;                          // DEM time step [s]; 0: the advisor's limit
                                             // (StabilityReport::dtLimit, set by initialise())
     Vec3 gravity{0, 0, -9.81};              // [m/s2]
-    double skin = 0;                        // Verlet skin [m]; 0: 0.1 * largest radius
+    double skin = 0;                        // Verlet skin [m]; 0: defaultSkin(largest radius)
     bool rollingFriction = true;            // EPSD rolling torque where muRoll > 0
     bool conduction = true;                 // contact conduction
     std::string conductionCorrection = "none";      // none | ZhouYuZulli | Morris

@@ -75,7 +75,7 @@ void System::initialise()
     {
         double rmax = 0;
         for (double r : p_.radius) rmax = std::max(rmax, r);
-        set_.skin = 0.1 * rmax;
+        set_.skin = defaultSkin(rmax);
     }
     rebuildLists();
     validateOverlaps(p_, nl_, planes_, set_.maxInitialOverlap);

@@ -92,7 +92,7 @@ void Foam::halo::updateWidth(scalar dt)
       ? sys_.stability().impactSpeed
       : sys_.settings().maxImpactSpeed;
     motion_ = dt*max(2*vMax + mag(g_)*dt, vImpact);
-    const scalar skin = sys_.settings().skin > 0 ? sys_.settings().skin : 0.1*rMax_;
+    const scalar skin = sys_.settings().skin > 0 ? sys_.settings().skin : thermalDEM::defaultSkin(rMax_);
     scalar reach = 2*rMax_ + skin;
     if (revRadius_ > 0) reach = max(reach, revRadius_ + rMax_);
     width_ = reach + 2*motion_;
