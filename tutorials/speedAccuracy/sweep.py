@@ -66,10 +66,32 @@ def outletVariants():
     return v
 
 
+def couplingVariants():
+    """--set coupling: the freedom the coupling gained (the fluid's collective response, the
+    DEM step chosen by the advisor): CFD steps from 5e-4 s up, DEM steps `auto` at the
+    flagship's E and softer, over the heating (--end 10: the outlet is at theta 0.99 by ~8 s).
+    The reference is the smallest CFD step at the flagship's E with the advisor's DEM step;
+    the noise floor is the pair flagship / flagship_N201 (DEM step 5e-6 s and 0.25 % shorter)
+    at CFD step 2e-3 s. In the order they run, two at a time."""
+    A = "auto"
+    return [V("reference", "reference", dt=5e-4, demDeltaT=A),
+            V("flagship", "flagship", dt=2e-3),
+            V("flagship_N201", "noise", dt=2e-3, demDeltaT=2e-3 / 401),
+            V("dt2e-3_auto", "CFD step", dt=2e-3, demDeltaT=A),
+            V("dt4e-3_auto", "CFD step", dt=4e-3, demDeltaT=A),
+            V("E23000x_dt2e-3_auto", "E (softer)", E=3e6, dt=2e-3, demDeltaT=A),
+            V("E230000x_dt2e-3_auto", "E (softer)", E=3e5, dt=2e-3, demDeltaT=A),
+            V("dt1e-3_auto", "CFD step", dt=1e-3, demDeltaT=A),
+            V("E23000x_dt4e-3_auto", "E (softer)", E=3e6, dt=4e-3, demDeltaT=A),
+            V("dt8e-3_auto", "CFD step", dt=8e-3, demDeltaT=A)]
+
+
 def variants(which):
     """In the order they run (most telling first, so a sweep cut short still has a chart)."""
     if which == "outlet":
         return outletVariants()
+    if which == "coupling":
+        return couplingVariants()
     v = []
     # reference: the stiffest modulus affordable (10x softer than aluminium's 69 GPa, 230x
     # stiffer than the flagship's), half the flagship's CFD step, the DEM step at the advisor's
@@ -175,7 +197,8 @@ def makeCase(work, case, v, end, demDeltaT):
     # foamDictionary writes 6 digits, too few for deltaT/demDeltaT to be whole: regex
     p = os.path.join(case, tdp)
     txt = open(p).read()
-    txt, k = re.subn(r"^demDeltaT\s+[^;]*;", "demDeltaT       %.15g;" % demDeltaT, txt, flags=re.M)
+    value = demDeltaT if demDeltaT == "auto" else "%.15g" % demDeltaT
+    txt, k = re.subn(r"^demDeltaT\s+[^;]*;", "demDeltaT       %s;" % value, txt, flags=re.M)
     if k != 1:
         raise RuntimeError("demDeltaT not found in " + p)
     open(p, "w").write(txt)
@@ -254,16 +277,19 @@ def runVariant(work, v, end, solver):
         print("  %-22s done before, kept" % v["name"], flush=True)
         return json.load(open(os.path.join(res, "meta.json")))
     lim = probe(work, v, solver)
-    if v["demDeltaT"]:
+    if v["demDeltaT"] == "auto":
+        n, demDeltaT = None, "auto"         # the solver's choice, read from its log below
+    elif v["demDeltaT"]:
         n = int(round(v["dt"] / v["demDeltaT"]))
     else:
         n = math.ceil(v["dt"] / (v["demFraction"] * lim["mechLimit"]) - 1e-9)
-    demDeltaT = v["dt"] / n
+    if n:
+        demDeltaT = v["dt"] / n
     case = os.path.join(work, "cases", v["name"])
     makeCase(work, case, v, end, demDeltaT)
     log = os.path.join(case, "log.thermalDEMFoam")
     t0 = time.time()
-    print("  %-22s E %-8g %-11s %-7s dt %-7g N %-5d demDeltaT %.4g (limit %.4g) mesh %dx%d ..."
+    print("  %-22s E %-8g %-11s %-7s dt %-7g N %-5s demDeltaT %s (limit %.4g) mesh %dx%d ..."
           % (v["name"], v["E"], v["corr"], v["cvf"], v["dt"], n, demDeltaT, lim["mechLimit"],
              v["mesh"][0], v["mesh"][1]), flush=True)
     # the solver's known exit crash after End (see the flagship's scripts/functions) is ignored
@@ -277,6 +303,9 @@ def runVariant(work, v, end, solver):
                   re.findall(r"^\s{4}(locate|voidFraction|interpolate|exchange|DEM|deposit|"
                              r"fluid solve|output)\s+([0-9.]+)", txt, re.M))
     tm = re.search(r"TIME ([0-9.]+) ([0-9.]+) ([0-9.]+)", txt)
+    st = re.search(r"thermalDEM: steps: CFD \S+ s \(bound: \w+\), (\d+) x DEM (\S+) s", txt)
+    if demDeltaT == "auto" and st:
+        n, demDeltaT = int(st.group(1)), float(st.group(2))
     meta = dict(v, demDeltaT=demDeltaT, N=n, advisor=lim, end=end, exit=rc, ok=ok,
                 cpu=float(ex[-1][0]) if ex else None, clock=float(ex[-1][1]) if ex else None,
                 phaseTotal=float(m.group(1)) if m else None, phases=phases,
@@ -308,7 +337,7 @@ def main():
     ap.add_argument("--work", default=os.path.join(HERE, "run"))
     ap.add_argument("--end", type=float, default=1.0)
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--set", default="full", choices=["reduced", "full", "outlet"])
+    ap.add_argument("--set", default="full", choices=["reduced", "full", "outlet", "coupling"])
     ap.add_argument("--only", default="")
     ap.add_argument("--list", action="store_true")
     ap.add_argument("--binary", "--solver", dest="solver",
