@@ -83,6 +83,7 @@ def couplingVariants():
             V("E230000x_dt2e-3_auto", "E (softer)", E=3e5, dt=2e-3, demDeltaT=A),
             V("dt1e-3_auto", "CFD step", dt=1e-3, demDeltaT=A),
             V("E23000x_dt4e-3_auto", "E (softer)", E=3e6, dt=4e-3, demDeltaT=A),
+            V("E230000x_dt4e-3_auto", "E (softer)", E=3e5, dt=4e-3, demDeltaT=A),
             V("dt8e-3_auto", "CFD step", dt=8e-3, demDeltaT=A)]
 
 
