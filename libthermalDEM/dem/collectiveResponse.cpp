@@ -45,24 +45,27 @@ void CollectiveResponse::begin(const Particles& p, std::vector<long> group, std:
     if (n == 0 || k == 0) { group_.clear(); return; }
     u0_.assign(p.uFluid.begin(), p.uFluid.begin() + n);
     momentum_.assign(k, Vec3{});
-    mass_.assign(k, 0.0);
+    // a cell's particle mass does not change within the coupling step: summed once
+    std::vector<double> mass(k, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+        if (group_[i] >= 0) mass[group_[i]] += p.mass[i];
+    invMass_.resize(k);
+    for (long g = 0; g < k; ++g) invMass_[g] = mass[g] > 0 ? 1 / mass[g] : 0.0;
     means(p, mean0_);
 }
 
 void CollectiveResponse::means(const Particles& p, std::vector<Vec3>& mean)
 {
     std::fill(momentum_.begin(), momentum_.end(), Vec3{});
-    std::fill(mass_.begin(), mass_.end(), 0.0);
     for (std::size_t i = 0; i < group_.size(); ++i)
     {
         const long g = group_[i];
         if (g < 0) continue;
         momentum_[g] += p.mass[i] * p.v[i];
-        mass_[g] += p.mass[i];
     }
     mean.resize(momentum_.size());
     for (std::size_t g = 0; g < momentum_.size(); ++g)
-        mean[g] = mass_[g] > 0 ? (1 / mass_[g]) * momentum_[g] : Vec3{};
+        mean[g] = invMass_[g] > 0 ? invMass_[g] * momentum_[g] : Vec3{};
 }
 
 void CollectiveResponse::apply(Particles& p)

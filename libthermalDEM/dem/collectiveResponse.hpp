@@ -59,7 +59,7 @@ private:
     std::vector<Vec3> mean0_;       // cell mean velocity at begin()
     std::vector<Vec3> mean_;        // work arrays per cell
     std::vector<Vec3> momentum_;
-    std::vector<double> mass_;
+    std::vector<double> invMass_;   // 1 / particle mass of each cell, from begin()
 
     void means(const Particles& p, std::vector<Vec3>& mean);
 };

@@ -161,16 +161,17 @@ void WallContacts::planeForces(Particles& p, const std::vector<PlaneWall>& plane
             const PlaneWall& W = planes[wl];
             const double dist = signedDistance(W, p.x[i]);
             ContactState& s = planeList_.state[e];
-            const PairKernel& K = table.plane(wl, p.material[i]);
             if (dist >= ri)
             {
                 if (s.vn0 != 0)
                 {
-                    release.release(s.vn0, dot(p.v[i], W.normal), K.e, W.name.c_str(), i, -1, p);
+                    const double e = table.plane(wl, p.material[i]).e;
+                    release.release(s.vn0, dot(p.v[i], W.normal), e, W.name.c_str(), i, -1, p);
                     s = ContactState();
                 }
                 continue;
             }
+            const PairKernel& K = table.plane(wl, p.material[i]);
             wallContact(p, i, W.normal, ri - dist, K, s, opt, W.thermal, pass, ledger);
         }
     }
