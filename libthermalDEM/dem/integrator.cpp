@@ -120,6 +120,29 @@ void kickHeat(Particles& p, double dt, const Vec3& gravity, TemperatureIntegrato
     }
 }
 
+bool kickHeatKickDrift(Particles& p, double dt, const Vec3& gravity,
+                       TemperatureIntegrator integrator, const Vec3* xBuild, double halfSkin2,
+                       RelaxWeights& w)
+{
+    const double h = 0.5 * dt;
+    const Vec3 g = gravity;
+    bool moved = xBuild == nullptr;
+    const std::size_t n = p.nOwned;
+    prepare(w, n, h, dt);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        kick(p, i, h, g, w);                // end of this step
+        heat(p, i, dt, integrator, w);
+        kick(p, i, h, g, w);                // start of the next
+        p.x[i] += dt * p.v[i];
+        if (xBuild) moved |= norm2(p.x[i] - xBuild[i]) > halfSkin2;
+        p.f[i] = p.fExt[i];
+        p.torque[i] = Vec3{};
+        p.Q[i] = p.qExt[i];
+    }
+    return moved;
+}
+
 void holdStep(Particles& p, double dt)
 {
     for (std::size_t i = 0; i < p.nOwned; ++i)

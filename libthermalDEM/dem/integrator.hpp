@@ -51,6 +51,13 @@ bool kickDrift(Particles& p, double dt, const Vec3& gravity, const Vec3* xBuild,
 void kickHeat(Particles& p, double dt, const Vec3& gravity, TemperatureIntegrator integrator,
               RelaxWeights& w);
 
+// kickHeat of one step and kickDrift of the next in one pass over the particles (the forces do
+// not change in between): the same arithmetic per particle as the two calls, one sweep of the
+// arrays instead of two. Returns kickDrift's skin check.
+bool kickHeatKickDrift(Particles& p, double dt, const Vec3& gravity,
+                       TemperatureIntegrator integrator, const Vec3* xBuild, double halfSkin2,
+                       RelaxWeights& w);
+
 // A step of dt of the owned particles held in place (a frozen bed): nothing moves; the drag
 // impulse they resist with, fluidImpulse = beta dt (uFluid - v) [N s], and the temperature
 // from the external heat rate only, T += qExt dt / (m c_p) (explicit: qExt is the heat of a

@@ -139,25 +139,34 @@ void System::computeForces(ForcePass kind, std::size_t from)
 
 void System::step()
 {
-    if (!initialised_) initialise();
-    const double dt = set_.dt;
-    const std::size_t n = p_.nOwned;
-    // First half kick and drift in one pass, with the skin check of the owned particles.
-    const double halfSkin2 = 0.25 * set_.skin * set_.skin;        // (skin/2)^2
-    const bool moved = kickDrift(p_, dt, set_.gravity, nl_.buildPositions(p_), halfSkin2,
-                                 relax_);
-    if (set_.afterDrift) set_.afterDrift();
-    collective_.apply(p_);
-    if (moved || nl_.needsRebuild(p_, n)) rebuildLists();   // ghosts checked here
-    computeForces(ForcePass::step, n);
-    kickHeat(p_, dt, set_.gravity, integrator_, relax_);
-    time_ += dt;
-    ++steps_;
+    run(1);
 }
 
 void System::run(long n)
 {
-    for (long k = 0; k < n; ++k) step();
+    if (n <= 0) return;
+    if (!initialised_) initialise();
+    const double dt = set_.dt;
+    const double halfSkin2 = 0.25 * set_.skin * set_.skin;        // (skin/2)^2
+    // First half kick and drift in one pass, with the skin check of the owned particles.
+    bool moved = kickDrift(p_, dt, set_.gravity, nl_.buildPositions(p_), halfSkin2, relax_);
+    for (long k = 0; k < n; ++k)
+    {
+        if (set_.afterDrift) set_.afterDrift();
+        collective_.apply(p_);
+        const std::size_t nOwned = p_.nOwned;
+        if (moved || nl_.needsRebuild(p_, nOwned)) rebuildLists();   // ghosts checked here
+        computeForces(ForcePass::step, nOwned);
+        // the second half kick and the temperature of this step; with the first half kick
+        // and drift of the next in the same pass when there is one
+        if (k + 1 < n)
+            moved = kickHeatKickDrift(p_, dt, set_.gravity, integrator_, nl_.buildPositions(p_),
+                                      halfSkin2, relax_);
+        else
+            kickHeat(p_, dt, set_.gravity, integrator_, relax_);
+        time_ += dt;
+        ++steps_;
+    }
 }
 
 void System::holdStep(double dt)
