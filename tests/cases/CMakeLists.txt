@@ -32,6 +32,12 @@ endforeach()
 thermalDEM_add_case_test(wallHeatTransfer
     COMMAND ${cases}/wallHeatTransfer/run.sh ${work}/wallHeatTransfer)
 
+# OpenFOAM's cloudInfo and vtkCloud function objects on the cloud, serial and on 2 ranks
+thermalDEM_add_case_test(cloudFunctionObjects
+    COMMAND ${cases}/cloudFunctionObjects/run.sh ${work}/cloudFunctionObjects)
+thermalDEM_add_case_test(cloudFunctionObjects.parallel PROCS 2
+    COMMAND ${cases}/cloudFunctionObjects/run.sh ${work}/cloudFunctionObjects.parallel parallel)
+
 # bad input: each variant must stop with a message naming what is wrong (badInput.sh)
 foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedModelCoeffs
         unknownParticleVoidFraction badRestitution demStepAboveLimit cfdStepNotMultiple

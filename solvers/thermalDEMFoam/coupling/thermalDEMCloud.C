@@ -122,6 +122,10 @@ Foam::thermalDEMCloud::thermalDEMCloud
     steps_.reset(new stepChoice(settings_.demStep));
     adjustTimeStep_ = mesh_.time().controlDict().getOrDefault<bool>("adjustTimeStep", false);
     buildSystem();
+    registered_.reset
+    (
+        new registeredCloud(settings_.cloudName, alpha_, U_, *sys_, values_.cell)
+    );
     setStepLimit();
     // with adjustTimeStep the solver chooses the first step (chooseDeltaT)
     if (!adjustTimeStep_) checkSubSteps(mesh_.time().deltaTValue());

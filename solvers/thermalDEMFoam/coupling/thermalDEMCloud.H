@@ -57,6 +57,7 @@ Description
 #include "particleCouplingValues.H"
 #include "particleLocator.H"
 #include "phaseClock.H"
+#include "registeredCloud.H"
 #include "runStop.H"
 #include "parallel/halo.H"
 #include "parallel/migration.H"
@@ -113,6 +114,9 @@ private:
     cloudReport report_;
     phaseClock clock_;
     runStop stop_;
+
+    //- The particles in the mesh's registry, for cloudInfo and vtkCloud
+    std::unique_ptr<registeredCloud> registered_;
 
     void buildSystem();
     //- The advisor's DEM step limit (smallest over ranks) to the step choice
