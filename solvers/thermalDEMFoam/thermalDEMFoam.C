@@ -25,6 +25,7 @@ Description
 
 #include "thermalDEMCloud.H"
 #include "bedReport.H"
+#include "runProgress.H"
 #include "turbulentPrandtl.H"
 
 int main(int argc, char *argv[])
@@ -53,8 +54,7 @@ int main(int argc, char *argv[])
 
     Info<< "\nStarting time loop\n" << endl;
 
-    const scalar clock0 = runTime.elapsedClockTime();
-    const scalar simTime0 = runTime.value();
+    runProgress progress(runTime);
 
     while (runTime.run())
     {

@@ -125,8 +125,8 @@ void Foam::bedReport::printBudget(const thermalDEMCloud& cloud, Ostream& os)
     for (const row& r : rows)
     {
         char line[120];
-        snprintf(line, sizeof line, "    %-28s %12.5g  %7.3f %%", r.name, r.heat,
-                 total > 0 ? 100*r.heat/total : 0.0);
+        snprintf(line, sizeof line, "    %-28s %12.5g  %7s %%", r.name, r.heat,
+                 phaseClock::percent(total > 0 ? 100*r.heat/total : 0.0).c_str());
         os << line << nl;
     }
     const phaseClock& clock = cloud.clock();
@@ -136,11 +136,11 @@ void Foam::bedReport::printBudget(const thermalDEMCloud& cloud, Ostream& os)
     {
         char line[200];
         snprintf(line, sizeof line,
-            "    run time: exchange coefficients (convection, drag) %.1f %%, DEM (contacts,"
-            " conduction, walls) %.1f %%, fluid solve (with fluid-wall convection) %.1f %%",
-            100*clock.seconds(phaseClock::exchange)/seconds,
-            100*clock.seconds(phaseClock::DEM)/seconds,
-            100*clock.seconds(phaseClock::fluid)/seconds);
+            "    run time: exchange coefficients (convection, drag) %s %%, DEM (contacts,"
+            " conduction, walls) %s %%, fluid solve (with fluid-wall convection) %s %%",
+            phaseClock::percent(100*clock.seconds(phaseClock::exchange)/seconds).c_str(),
+            phaseClock::percent(100*clock.seconds(phaseClock::DEM)/seconds).c_str(),
+            phaseClock::percent(100*clock.seconds(phaseClock::fluid)/seconds).c_str());
         os << line << nl;
     }
     for (const row& r : rows)
@@ -148,7 +148,7 @@ void Foam::bedReport::printBudget(const thermalDEMCloud& cloud, Ostream& os)
         if (r.advice && total > 0 && r.heat > 0 && r.heat < 0.01*total)
         {
             os  << "    advice: " << r.name << " carries under 1 % of the heat ("
-                << 100*r.heat/total << " %): " << r.advice << nl;
+                << phaseClock::percent(100*r.heat/total).c_str() << " %): " << r.advice << nl;
         }
     }
     os << endl;

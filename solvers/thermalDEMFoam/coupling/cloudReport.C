@@ -1,5 +1,6 @@
 #include "cloudReport.H"
 
+#include <cstdio>
 #include <fstream>
 
 void Foam::cloudReport::addStep(const thermalDEM::System& sys, scalar dt)
@@ -106,18 +107,27 @@ void Foam::cloudReport::printResources(Ostream& os, label n, const phaseClock& c
     // decomposed: communication share and per-rank ranges, which mean nothing on one rank)
     if (!Pstream::parRun())
     {
-        os  << "thermalDEM: peak memory " << peakMB << " MB, " << n << " particles" << nl << endl;
+        char mb[32];
+        snprintf(mb, sizeof mb, "%.4g", peakMB);
+        os  << "thermalDEM: peak memory " << mb << " MB, " << n << " particles" << nl << endl;
         return;
     }
     const scalar c = clock.communication(), t = clock.total();
     const scalar share = t > 0 ? c/t : 0;
+    // 3 significant digits: what a reader compares
+    const scalar cMax = returnReduce(c, maxOp<scalar>());
+    const scalar shareMin = 100*returnReduce(share, minOp<scalar>());
+    const scalar shareMax = 100*returnReduce(share, maxOp<scalar>());
+    const scalar mbMin = returnReduce(peakMB, minOp<scalar>());
+    const scalar mbMax = returnReduce(peakMB, maxOp<scalar>());
+    char line[256];
+    snprintf(line, sizeof line, "%.3g s on the slowest rank, share of the phases' time %s %% to"
+             " %s %% over the ranks", cMax, phaseClock::percent(shareMin).c_str(),
+             phaseClock::percent(shareMax).c_str());
     os  << "thermalDEM: communication (ghost exchange and refresh, migration, cell-map sums;"
-        << " waiting for the other ranks included): " << returnReduce(c, maxOp<scalar>())
-        << " s on the slowest rank, share of the phases' time "
-        << returnReduce(share, minOp<scalar>())*100 << " % to "
-        << returnReduce(share, maxOp<scalar>())*100 << " % over the ranks" << nl
-        << "thermalDEM: peak memory per rank " << returnReduce(peakMB, minOp<scalar>())
-        << " to " << returnReduce(peakMB, maxOp<scalar>()) << " MB, particles per rank "
+        << " waiting for the other ranks included): " << line << nl;
+    snprintf(line, sizeof line, "%.4g to %.4g", mbMin, mbMax);
+    os  << "thermalDEM: peak memory per rank " << line << " MB, particles per rank "
         << returnReduce(n, minOp<label>()) << " to " << returnReduce(n, maxOp<label>())
         << nl << endl;
 }

@@ -17,6 +17,9 @@ Usage
 
 #include <array>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace Foam
 {
@@ -35,6 +38,17 @@ public:
             "fluid solve", "output"
         };
         return names[p];
+    }
+
+    //- A share in percent with 3 significant digits and no exponent ("44.7", "0.0715",
+    //  "100"); under 1e-4 % it is "0.0000" (a parser of the tables reads plain decimals)
+    static std::string percent(double x)
+    {
+        char text[32];
+        if (x != 0 && std::abs(x) < 1e-4) snprintf(text, sizeof text, "%.4f", 0.0);
+        else if (std::abs(x) >= 1000) snprintf(text, sizeof text, "%.0f", x);
+        else snprintf(text, sizeof text, "%.3g", x);
+        return text;
     }
 
     void start(phase p)
@@ -84,8 +98,8 @@ public:
         for (int p = 0; p < nPhases; ++p)
         {
             char line[80];
-            snprintf(line, sizeof line, "    %-14s %10.3f  %5.1f %%", name(phase(p)),
-                     seconds_[p], total > 0 ? 100*seconds_[p]/total : 0.0);
+            snprintf(line, sizeof line, "    %-14s %10.3f  %6s %%", name(phase(p)), seconds_[p],
+                     percent(total > 0 ? 100*seconds_[p]/total : 0.0).c_str());
             os << line << nl;
         }
         char line[80];
