@@ -18,8 +18,16 @@ import os
 import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts'))
-import foamio
+# foamio.py from the project this tutorial is in, else (a copied case) from the one whose
+# etc/bashrc was sourced (THERMALDEM_PROJECT)
+project = os.path.join(here, '..', '..')
+if not os.path.isfile(os.path.join(project, 'tutorials', 'scripts', 'foamio.py')):
+    project = os.environ.get('THERMALDEM_PROJECT', project)
+sys.path.insert(0, os.path.join(project, 'tutorials', 'scripts'))
+try:
+    import foamio
+except ImportError:
+    sys.exit('check.py: no foamio.py; in a copied case, source <thermalDEMFoam>/etc/bashrc first')
 
 case = sys.argv[1] if len(sys.argv) > 1 else here
 E, nu, rho_p, cp, lam, R = 6.9e7, 0.35, 2700.0, 900.0, 237.0, 0.75e-3
@@ -70,7 +78,7 @@ ok = worst < 0.01
 # The run's mechanism budget (end of the log): all heat the upper sphere gained came through
 # the sphere-sphere contact, so the particle-particle conduction it reports must equal
 # C (T_upper - T0) at the end, to the 1e-3 its printed digits and the bound above allow.
-log = open(os.path.join(case, 'log.thermalDEMFoam')).read()
+log = open(sys.argv[2] if len(sys.argv) > 2 else os.path.join(case, 'log.thermalDEMFoam')).read()
 line = [l for l in log.splitlines() if l.strip().startswith('particle-particle conduction')][-1]
 budget = float(line.split()[2])
 gained = C * (upper - T0)

@@ -21,8 +21,16 @@ import os
 import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts'))
-import foamio
+# foamio.py from the project this tutorial is in, else (a copied case) from the one whose
+# etc/bashrc was sourced (THERMALDEM_PROJECT)
+project = os.path.join(here, '..', '..')
+if not os.path.isfile(os.path.join(project, 'tutorials', 'scripts', 'foamio.py')):
+    project = os.environ.get('THERMALDEM_PROJECT', project)
+sys.path.insert(0, os.path.join(project, 'tutorials', 'scripts'))
+try:
+    import foamio
+except ImportError:
+    sys.exit('check.py: no foamio.py; in a copied case, source <thermalDEMFoam>/etc/bashrc first')
 
 
 def i0e(x):
