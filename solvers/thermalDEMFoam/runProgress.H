@@ -101,7 +101,7 @@ public:
                  : "thermalDEM: t = %.6g of %.6g s (%.1f %%), step %.0f ms wall, ",
                  t, end, end > 0 ? 100*t/end : 100.0, ms);
         os  << line;
-        if (left <= 0) os << "done";
+        if (left < 0.5*runTime_.deltaTValue()) os << "done";  // Time::run()'s end test
         else if (wall_ <= 0 || simulated_ <= 0) os << "time left unknown";
         else os << rounded(left*wall_/simulated_).c_str() << " left";
         if (energy)
