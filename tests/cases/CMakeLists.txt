@@ -71,6 +71,11 @@ foreach(tutorial singleParticleHeating packedBedSchumann contactConduction)
         COMMAND ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}/Allrun ${work}/tutorial.${tutorial})
 endforeach()
 
+# a tutorial copied out of the project and written in binary: its Allrun, Allclean and
+# check.py there; foamio's binary reader against foamFormatConvert's ascii
+thermalDEM_add_case_test(tutorial.contactConduction.copiedBinary
+    COMMAND ${cases}/copiedBinaryCase.sh ${work}/tutorial.contactConduction.copiedBinary)
+
 # particles decomposed with the mesh: serial == 2 ranks (x) == 4 ranks (2 x 2,
 # oversubscribed) on a DEM-dominated bed after 1000 DEM steps; heatingBed 1 vs 2 ranks
 thermalDEM_add_case_test(parallelBed.dem2 PROCS 2

@@ -1,10 +1,50 @@
 """Read what thermalDEMFoam writes, for the case checks and the tutorials' plots.
 
-Plain Python (no numpy needed): OpenFOAM ascii lists and fields, lagrangian clouds, and
-postProcessing/thermalDEM/<t>/bed.dat.
+Plain Python (no numpy needed): OpenFOAM lists and fields, ascii or binary (writeFormat), the
+lagrangian cloud's fields, and postProcessing/thermalDEM/<t>/bed.dat. (read_positions, the
+cloud's own positions file, is ascii only; the checks read its exact centres, `position`.)
 """
 import os
 import re
+import struct
+
+# components of a binary list's element, by the element type its class or List<type> names
+_COMPONENTS = {'scalar': 1, 'label': 1, 'vector': 3, 'sphericalTensor': 1, 'symmTensor': 6,
+               'tensor': 9}
+
+
+def _header(data):
+    """(format, class, arch, end of the header) of a file's bytes; ascii without a header."""
+    i = data.find(b'FoamFile')
+    if i < 0:
+        return 'ascii', '', '', 0
+    j = data.index(b'}', i)
+    head = data[i:j].decode('latin-1')
+
+    def entry(key, default):
+        m = re.search(r'\b%s\s+"?([^";]*)"?\s*;' % key, head)
+        return m.group(1).strip() if m else default
+    return entry('format', 'ascii'), entry('class', ''), entry('arch', ''), j + 1
+
+
+def _binary_list(data, start, kind, arch):
+    """The binary list 'N(bytes)' at or after start: floats, or tuples for vectors and tensors.
+    kind: the element type; arch (header): sizes of label and scalar ('label=32;scalar=64')."""
+    m = re.compile(rb'(\d+)\s*\(').search(data, start)
+    n, k = int(m.group(1)), _COMPONENTS[kind]
+    bits = dict(re.findall(r'(label|scalar)=(\d+)', arch))
+    code = {'32': 'i', '64': 'q'}[bits.get('label', '32')] if kind == 'label' else \
+        {'32': 'f', '64': 'd'}[bits.get('scalar', '64')]
+    values = struct.unpack_from('<%d%s' % (n * k, code), data, m.end())
+    if k == 1:
+        return [float(v) for v in values]
+    return [tuple(float(v) for v in values[i:i + k]) for i in range(0, n * k, k)]
+
+
+def _kind(cls):
+    """Element type of a field class: scalarField, vectorIOField, labelField -> scalar, ..."""
+    m = re.match(r'(scalar|label|vector|sphericalTensor|symmTensor|tensor)', cls)
+    return m.group(1) if m else 'scalar'
 
 
 def _list_body(text):
@@ -40,8 +80,12 @@ def _list_body(text):
 
 def read_list(path):
     """A list file (IOField, vectorField): floats, or tuples of floats for vectors."""
-    with open(path) as f:
-        text = f.read()
+    with open(path, 'rb') as f:
+        data = f.read()
+    fmt, cls, arch, end = _header(data)
+    if fmt == 'binary':
+        return _binary_list(data, end, _kind(cls), arch)
+    text = data.decode('latin-1')
     text = text[text.index('}', text.index('FoamFile')) + 1:] if 'FoamFile' in text else text
     n, items = _list_body(text)
     out = []
@@ -67,9 +111,15 @@ def read_positions(path):
 
 
 def read_internal_field(path):
-    """internalField of a volField: list of floats or tuples."""
-    with open(path) as f:
-        text = f.read()
+    """internalField of a volField: list of floats or tuples (a float or tuple if uniform)."""
+    with open(path, 'rb') as f:
+        data = f.read()
+    fmt, cls, arch, end = _header(data)
+    i = data.index(b'internalField', end)
+    m = re.compile(rb'internalField\s+nonuniform\s+List<(\w+)>').match(data, i)
+    if fmt == 'binary' and m:
+        return _binary_list(data, m.end(), m.group(1).decode(), arch)
+    text = data.decode('latin-1')
     i = text.index('internalField')
     head = text[i:text.index(';', i) + 1]
     if 'uniform' in head and 'nonuniform' not in head:
