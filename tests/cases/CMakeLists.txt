@@ -32,6 +32,12 @@ endforeach()
 thermalDEM_add_case_test(wallHeatTransfer
     COMMAND ${cases}/wallHeatTransfer/run.sh ${work}/wallHeatTransfer)
 
+# OpenFOAM's cloudInfo and vtkCloud function objects on the cloud, serial and on 2 ranks
+thermalDEM_add_case_test(cloudFunctionObjects
+    COMMAND ${cases}/cloudFunctionObjects/run.sh ${work}/cloudFunctionObjects)
+thermalDEM_add_case_test(cloudFunctionObjects.parallel PROCS 2
+    COMMAND ${cases}/cloudFunctionObjects/run.sh ${work}/cloudFunctionObjects.parallel parallel)
+
 # bad input: each variant must stop with a message naming what is wrong (badInput.sh)
 foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedModelCoeffs
         unknownParticleVoidFraction badRestitution demStepAboveLimit cfdStepNotMultiple
@@ -64,6 +70,11 @@ foreach(tutorial singleParticleHeating packedBedSchumann contactConduction)
     thermalDEM_add_case_test(tutorial.${tutorial}
         COMMAND ${PROJECT_SOURCE_DIR}/tutorials/${tutorial}/Allrun ${work}/tutorial.${tutorial})
 endforeach()
+
+# a tutorial copied out of the project and written in binary: its Allrun, Allclean and
+# check.py there; foamio's binary reader against foamFormatConvert's ascii
+thermalDEM_add_case_test(tutorial.contactConduction.copiedBinary
+    COMMAND ${cases}/copiedBinaryCase.sh ${work}/tutorial.contactConduction.copiedBinary)
 
 # particles decomposed with the mesh: serial == 2 ranks (x) == 4 ranks (2 x 2,
 # oversubscribed) on a DEM-dominated bed after 1000 DEM steps; heatingBed 1 vs 2 ranks
