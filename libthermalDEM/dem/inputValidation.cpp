@@ -43,6 +43,17 @@ void validateParticles(const Particles& p, const std::vector<PlaneWall>& planes)
     }
 }
 
+void validateParticleInit(const ParticleInit& q, double rho, double cp)
+{
+    const std::string w = "particle " + str(q.gid);
+    if (!(std::isfinite(q.radius) && q.radius > 0))
+        throw InputError(w, "radius", str(q.radius), "a finite value > 0 [m]");
+    if (!(std::isfinite(rho) && rho > 0))
+        throw InputError(w, "material density rho", str(rho), "a finite value > 0 [kg/m3]");
+    if (!(std::isfinite(cp) && cp > 0))
+        throw InputError(w, "material heat capacity cp", str(cp), "a finite value > 0 [J/(kg K)]");
+}
+
 void validateOverlaps(const Particles& p, const NeighbourList& nl,
                       const std::vector<PlaneWall>& planes, double lim)
 {

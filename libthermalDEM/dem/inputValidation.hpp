@@ -14,6 +14,11 @@ namespace thermalDEM {
 
 void validateParticles(const Particles& p, const std::vector<PlaneWall>& planes);
 
+// One particle as Particles::add() receives it, before its mass and heat capacity are
+// derived: a finite radius > 0 [m], a material density rho > 0 [kg/m3] and heat capacity
+// cp > 0 [J/(kg K)] (each a divisor of 1/m, 1/I or 1/(m cp)).
+void validateParticleInit(const ParticleInit& q, double rho, double cp);
+
 // maxOverlap: largest allowed overlap / smaller radius [-]; nl built for p.
 void validateOverlaps(const Particles& p, const NeighbourList& nl,
                       const std::vector<PlaneWall>& planes, double maxOverlap);

@@ -30,6 +30,7 @@ void validateMaterial(const Material& m)
 
 int MaterialTable::add(const Material& m)
 {
+    validateMaterial(m);    // before any particle divides by its rho or cp
     materials_.push_back(m);
     return int(materials_.size()) - 1;
 }

@@ -41,7 +41,8 @@ struct PairCoefficients
 class MaterialTable
 {
 public:
-    // Add a material; returns its index. Values are checked in finalise().
+    // Add a material; returns its index. Its values are checked here (InputError naming
+    // the material and the value), the pairs in finalise().
     int add(const Material& m);
 
     // Restitution, friction and rolling friction for the pair (a, b), overriding the mean.

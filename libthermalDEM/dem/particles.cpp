@@ -1,5 +1,7 @@
 #include "thermalDEM/dem/particles.hpp"
 
+#include "thermalDEM/dem/inputValidation.hpp"
+
 #include <algorithm>
 #include <type_traits>
 
@@ -27,6 +29,7 @@ void Particles::resize(std::size_t n)
 
 void Particles::add(const ParticleInit& q, double rho, double cp, bool ghost)
 {
+    validateParticleInit(q, rho, cp);     // before dividing by the mass and heat capacity
     const std::size_t n = size();
     resize(n + 1);
     const double m = rho * 4.0 / 3.0 * pi * q.radius * q.radius * q.radius;

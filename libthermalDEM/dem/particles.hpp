@@ -59,7 +59,8 @@ struct Particles
     std::size_t size() const { return x.size(); }
     std::size_t nGhost() const { return x.size() - nOwned; }
 
-    // Append one particle with derived mass properties from the material density/heat capacity.
+    // Append one particle with derived mass properties from the material density/heat capacity
+    // (a radius, rho or cp that is not finite and > 0 throws InputError before any division).
     // Owned particles must be added before ghosts (ghost = true appends after them).
     void add(const ParticleInit& p, double rho, double cp, bool ghost = false);
 

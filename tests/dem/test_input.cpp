@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cfenv>
 #include <limits>
 
 using namespace thermalDEM;
@@ -155,4 +156,40 @@ TEST(BadInput, unknownModelNames)
     {
         EXPECT_EQ(e.valid(), "one of (Morris ZhouYuZulli none)");
     }
+}
+
+// With OpenFOAM's floating-point traps on (FOAM_SIGFPE), a division by a zero mass or heat
+// capacity is a SIGFPE: the inputs are checked before Particles::add() divides by them.
+namespace {
+struct TrapDivision
+{
+    TrapDivision() { feenableexcept(FE_DIVBYZERO | FE_INVALID); }
+    ~TrapDivision() { fedisableexcept(FE_DIVBYZERO | FE_INVALID); }
+};
+}
+
+TEST(BadInput, zeroRadiusCheckedBeforeDividing)
+{
+    TrapDivision trap;
+    Case c;
+    c.a.radius = 0;
+    expectError(c, "particle 17", "radius", "0");
+}
+
+TEST(BadInput, zeroDensityOrHeatCapacityCheckedBeforeDividing)
+{
+    TrapDivision trap;
+    Case c;
+    c.m.rho = 0;
+    expectError(c, "material steel", "rho", "0");
+    Case d;
+    d.m.cp = 0;
+    expectError(d, "material steel", "cp", "0");
+    // a table filled without add()'s checks still stops at the particle, not at a division
+    Particles p;
+    ParticleInit q;
+    q.radius = 1e-3;
+    EXPECT_THROW(p.add(q, 0, 900), InputError);
+    EXPECT_THROW(p.add(q, 2700, 0), InputError);
+    EXPECT_EQ(p.size(), 0u);
 }
