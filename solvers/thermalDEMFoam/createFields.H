@@ -36,19 +36,12 @@ autoPtr<volScalarField> Tptr;
     {
         Info<< "Reading field T (fluid temperature)\n" << endl;
         Tptr.reset(new volScalarField(Tio, mesh));
+        checkFluidTemperature(Tptr());
     }
 }
 
-thermalDEMCloud::fluidProperties fluid;
-fluid.nu = laminarTransport.nu()().weightedAverage(mesh.V()).value();
-fluid.rho =
-    dimensionedScalar("rho", dimDensity, laminarTransport.getOrDefault<scalar>("rho", 1)).value();
-if (Tptr.valid())
-{
-    fluid.rho = laminarTransport.get<scalar>("rho");
-    fluid.Cp = laminarTransport.get<scalar>("Cp");
-    fluid.kappa = laminarTransport.get<scalar>("kappa");
-}
+// nu; rho, Cp, kappa with T: each checked > 0 (fluidInput.H)
+const thermalDEMCloud::fluidProperties fluid = readCarrierFluid(laminarTransport, mesh, Tptr.valid());
 const dimensionedScalar rhoF("rho", dimDensity, fluid.rho);
 const scalar Prt = turbulentPrandtl(laminarTransport);
 

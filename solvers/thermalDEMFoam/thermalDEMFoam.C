@@ -24,6 +24,7 @@ Description
 #include "fvOptions.H"
 
 #include "thermalDEMCloud.H"
+#include "fluidInput.H"
 #include "bedReport.H"
 #include "turbulentPrandtl.H"
 

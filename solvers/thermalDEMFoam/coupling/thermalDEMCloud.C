@@ -39,12 +39,25 @@ Foam::wordList alphaPatchTypes(const Foam::fvMesh& mesh)
 }
 
 
+// Is there a constant/thermalDEMProperties? A file of that name that is not a dictionary
+// with its FoamFile header (empty, truncated) stops the run: the DEM is not silently off.
 bool hasProperties(const Foam::fvMesh& mesh)
 {
-    return Foam::IOobject
+    Foam::IOobject io
     (
         "thermalDEMProperties", mesh.time().constant(), mesh, Foam::IOobject::MUST_READ
-    ).typeHeaderOk<Foam::IOdictionary>(true);
+    );
+    if (io.typeHeaderOk<Foam::IOdictionary>(true)) return true;
+    const Foam::fileName f = mesh.time().globalPath()/mesh.time().constant()/io.name();
+    if (Foam::isFile(f))
+    {
+        FatalErrorInFunction
+            << f.c_str() << " exists but is not a dictionary with a FoamFile header"
+            << " (an empty or truncated file?)" << Foam::nl
+            << "    Give it its header and entries, or remove it to solve the fluid alone"
+            << Foam::nl << Foam::exit(Foam::FatalError);
+    }
+    return false;
 }
 
 } // namespace
@@ -113,43 +126,53 @@ Foam::thermalDEMCloud::thermalDEMCloud
             )
         )
     );
-    locator_.reset(new particleLocator(mesh_));
-    settings_ = readCloudSettings(dict_(), g_);
-    couplingLimit_.reset
-    (
-        new couplingLimit(settings_.collectiveResponse, settings_.allowUnstableCoupling)
-    );
-    steps_.reset(new stepChoice(settings_.demStep));
-    adjustTimeStep_ = mesh_.time().controlDict().getOrDefault<bool>("adjustTimeStep", false);
-    buildSystem();
-    setStepLimit();
-    // with adjustTimeStep the solver chooses the first step (chooseDeltaT)
-    if (!adjustTimeStep_) checkSubSteps(mesh_.time().deltaTValue());
-    if (stop_.requested()) return;
-
-    // Initial state: void fraction and coefficients for the first step
-    locate();
-    if (stop_.requested()) return;
-    voidFraction();
-    if (stop_.requested()) return;
-
-    // The coupling limit of the initial state: a step above it is refused before the
-    // first step, and an adjustable step is capped from the first (the coefficients computed
-    // here are computed again by the first step's prepare())
-    if (!settings_.frozen)
+    // Every input error the library finds while the cloud is set up (a model coefficient out
+    // of range, a particle or material value it cannot take) stops here, naming the file
+    try
     {
+        locator_.reset(new particleLocator(mesh_));
+        settings_ = readCloudSettings(dict_(), g_);
+        couplingLimit_.reset
+        (
+            new couplingLimit(settings_.collectiveResponse, settings_.allowUnstableCoupling)
+        );
+        steps_.reset(new stepChoice(settings_.demStep));
+        adjustTimeStep_ = mesh_.time().controlDict().getOrDefault<bool>("adjustTimeStep", false);
+        buildSystem();
+        setStepLimit();
+        // with adjustTimeStep the solver chooses the first step (chooseDeltaT)
+        if (!adjustTimeStep_) checkSubSteps(mesh_.time().deltaTValue());
+        if (stop_.requested()) return;
+
+        // Initial state: void fraction and coefficients for the first step
+        locate();
+        if (stop_.requested()) return;
+        voidFraction();
+        if (stop_.requested()) return;
+
+        // The coupling limit of the initial state: a step above it is refused before the
+        // first step, and an adjustable step is capped from the first (the coefficients computed
+        // here are computed again by the first step's prepare()); computed for a frozen bed
+        // too, so that the exchange laws' checks of their inputs come before the first step
         const auto& P = sys_->view();
         const scalar dt = mesh_.time().deltaTValue();
         exchange_->coefficients(P, sys_->coupling(), cellMap_->atParticles(U_, P.nOwned), values_, dt);
-        couplingLimit_->assess(P, values_.eps);
-        if (!adjustTimeStep_) couplingLimit_->check(dt, sys_->settings().dt, stop_, dict_());
-        if (stop_.requested()) return;
-    }
+        if (!settings_.frozen)
+        {
+            couplingLimit_->assess(P, values_.eps);
+            if (!adjustTimeStep_) couplingLimit_->check(dt, sys_->settings().dt, stop_, dict_());
+            if (stop_.requested()) return;
+        }
 
-    // A restart continues the coupling where it stopped: the fluid fraction the last step
-    // used (the old time of the next) and the drag impulses it deposited
-    cloudIO::readIfPresent(alpha_);
-    cloudIO::readIfPresent(Fd_);
+        // A restart continues the coupling where it stopped: the fluid fraction the last step
+        // used (the old time of the next) and the drag impulses it deposited
+        cloudIO::readIfPresent(alpha_);
+        cloudIO::readIfPresent(Fd_);
+    }
+    catch (const std::exception& err)
+    {
+        FatalIOErrorInFunction(dict_()) << err.what() << nl << exit(FatalIOError);
+    }
 }
 
 
