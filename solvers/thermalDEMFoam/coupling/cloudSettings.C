@@ -1,5 +1,6 @@
 #include "cloudSettings.H"
 #include "vectorConversion.H"
+#include "propertiesKeywords.H"
 
 #include <sstream>
 
@@ -8,48 +9,6 @@ namespace
 
 using namespace Foam;
 
-// Reads optional keywords with their defaults, and keeps "key value" for the log, marking
-// the values the file did not give; the default of each keyword is written only here.
-class loggedReader
-{
-    const dictionary& dict_;
-    std::ostringstream log_;
-
-public:
-
-    explicit loggedReader(const dictionary& dict) : dict_(dict) {}
-
-    template<class T>
-    T get(const word& key, const T& deflt)
-    {
-        const bool given = dict_.found(key);
-        const T value = dict_.getOrDefault<T>(key, deflt);
-        add(key, value, given);
-        return value;
-    }
-
-    template<class T>
-    T get(const word& key)
-    {
-        const T value = dict_.get<T>(key);
-        add(key, value, true);
-        return value;
-    }
-
-    template<class T>
-    void add(const word& key, const T& value, bool given)
-    {
-        if (log_.tellp() > 0) log_ << ", ";
-        std::ostringstream v;
-        if constexpr (std::is_same_v<T, bool>) v << (value ? "yes" : "no");
-        else v << value;
-        log_ << key << ' ' << v.str() << (given ? "" : " (default)");
-    }
-
-    std::string str() const { return log_.str(); }
-};
-
-
 thermalDEM::MaterialTable readMaterials(const dictionary& d)
 {
     // in the order written
@@ -57,17 +16,23 @@ thermalDEM::MaterialTable readMaterials(const dictionary& d)
     const dictionary& matDict = d.subDict("materials");
     for (const entry& e : matDict)
     {
-        if (!e.isDict()) continue;
-        loggedReader m(e.dict());
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(matDict)
+                << "materials entry " << e.keyword() << " is not a dictionary; expected "
+                << e.keyword() << " { E; nu; rho; e; mu; lambda; Cp; }" << nl << exit(FatalIOError);
+        }
+        checkKeywords(e.dict(), propertiesKeywords::material());
+        keywordReader m(e.dict(), propertiesKeywords::material());
         thermalDEM::Material mat;
         mat.name = e.keyword();
         mat.E = m.get<scalar>("E");
-        mat.Ereal = m.get<scalar>("Ereal", 0);
+        mat.Ereal = m.get<scalar>("Ereal");
         mat.nu = m.get<scalar>("nu");
         mat.rho = m.get<scalar>("rho");
         mat.e = m.get<scalar>("e");
         mat.mu = m.get<scalar>("mu");
-        mat.muRoll = m.get<scalar>("muRoll", 0);
+        mat.muRoll = m.get<scalar>("muRoll");
         mat.lambda = m.get<scalar>("lambda");
         mat.cp = m.get<scalar>("Cp");
         mats.add(mat);
@@ -85,25 +50,67 @@ thermalDEM::MaterialTable readMaterials(const dictionary& d)
 
 thermalDEM::DEMSettings readDEMSettings(const dictionary& d, scalar dt, const vector& g)
 {
-    loggedReader r(d);
+    keywordReader r(d, propertiesKeywords::topLevel());
     thermalDEM::DEMSettings s;
     s.dt = dt;
     s.gravity = toVec3(g);
-    s.skin = r.get<scalar>("skin", 0);
-    s.rollingFriction = r.get<bool>("rollingFriction", false);
-    s.conduction = r.get<bool>("conduction", true);
-    s.conductionCorrection =
-        selectModel(d, "conductionCorrection", thermalDEM::conductionCorrections(), "none").name;
+    s.skin = r.get<scalar>("skin");
+    s.rollingFriction = r.get<bool>("rollingFriction");
+    s.conduction = r.get<bool>("conduction");
+    s.conductionCorrection = selectModel
+    (
+        d, "conductionCorrection", thermalDEM::conductionCorrections(),
+        r.deflt("conductionCorrection")
+    ).name;
     s.temperatureIntegrator = selectModel
     (
-        d, "temperatureIntegrator", thermalDEM::temperatureIntegrators(), "exponential"
+        d, "temperatureIntegrator", thermalDEM::temperatureIntegrators(),
+        r.deflt("temperatureIntegrator")
     ).name;
-    s.frictionalHeating = r.get<bool>("frictionalHeating", false);
-    s.impactHeating = r.get<bool>("impactHeating", false);
-    s.maxImpactSpeed = r.get<scalar>("maxImpactSpeed", 0);
-    s.allowUnstableTimeStep = r.get<bool>("allowUnstableTimeStep", false);
+    s.frictionalHeating = r.get<bool>("frictionalHeating");
+    s.impactHeating = r.get<bool>("impactHeating");
+    s.maxImpactSpeed = r.get<scalar>("maxImpactSpeed");
+    s.allowUnstableTimeStep = r.get<bool>("allowUnstableTimeStep");
     Info<< "thermalDEM: DEM settings: " << r.str().c_str() << nl;
     return s;
+}
+
+
+// Every keyword of the file and its sub-dictionaries known, before any is read: a misspelt
+// optional keyword would otherwise be silently replaced by its default
+void checkAllKeywords(const dictionary& d)
+{
+    using namespace thermalDEM;
+    using namespace thermalDEM::exchange;
+    // <Model>Coeffs of every model (selectModel refuses those of a model not selected)
+    wordList coeffs;
+    auto add = [&coeffs](const std::vector<std::string>& names)
+    {
+        for (const std::string& n : names) coeffs.append(word(n + "Coeffs"));
+    };
+    add(dragModels().toc());
+    add(convectionLaws().toc());
+    add(cellMappings().toc());
+    add(particleVoidFractions().toc());
+    add(conductionCorrections().toc());
+    add(temperatureIntegrators().toc());
+    checkKeywords(d, propertiesKeywords::topLevel(), coeffs);
+
+    const dictionary& pd = d.subDict("particles");
+    checkKeywords(pd, propertiesKeywords::particles());
+    if (pd.found("fill")) checkKeywords(pd.subDict("fill"), propertiesKeywords::fill());
+    const dictionary& wd = d.subDict("walls");
+    for (const entry& e : wd)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(wd)
+                << "walls entry " << e.keyword() << " is not a dictionary; expected "
+                << e.keyword() << " { material <name>; rigid yes; thermal adiabatic; }" << nl
+                << exit(FatalIOError);
+        }
+        checkKeywords(e.dict(), propertiesKeywords::wall());
+    }
 }
 
 
@@ -154,29 +161,31 @@ Foam::cloudSettings Foam::readCloudSettings(const dictionary& d, const vector& g
 {
     using namespace thermalDEM::exchange;
     cloudSettings s;
-    loggedReader r(d);
+    checkAllKeywords(d);
+    keywordReader r(d, propertiesKeywords::topLevel());
 
-    s.cloudName = r.get<word>("cloudName", "thermalDEMCloud");
+    s.cloudName = r.get<word>("cloudName");
     s.demStep = readDEMStep(d);
     if (s.demStep.subSteps > 0) r.add("demSubSteps", s.demStep.subSteps, true);
     else if (s.demStep.automatic) r.add("demDeltaT", word("auto"), true);
     else r.add("demDeltaT", s.demStep.demDeltaT, true);
-    s.alphaMin = r.get<scalar>("alphaMin", 0.2);
-    s.collectiveResponse = r.get<bool>("collectiveResponse", true);
-    s.allowUnstableCoupling = r.get<bool>("allowUnstableCoupling", false);
+    s.alphaMin = r.get<scalar>("alphaMin");
+    s.collectiveResponse = r.get<bool>("collectiveResponse");
+    s.allowUnstableCoupling = r.get<bool>("allowUnstableCoupling");
     // frozen: particles held where they are (a fixed porous bed); exchange still computed
     {
-        const dictionary& pd = d.subDict("particles");
-        s.frozen = pd.getOrDefault<bool>("frozen", false);
-        r.add("particles.frozen", s.frozen, pd.found("frozen"));
+        keywordReader p(d.subDict("particles"), propertiesKeywords::particles());
+        s.frozen = p.get<bool>("frozen");
+        r.add("particles.frozen", s.frozen, d.subDict("particles").found("frozen"));
     }
 
     const auto drag = selectModel(d, "dragModel", dragModels());
     s.exchange.drag = drag.value(drag.coeffs);
     s.exchange.nusselt =
-        selectModel(d, "convectionModel", convectionLaws(), defaultConvectionModel).value;
-    s.mapping = selectModel(d, "cellVoidFraction", cellMappings(), "centre").value;
-    const auto own = selectModel(d, "particleVoidFraction", particleVoidFractions(), "cell");
+        selectModel(d, "convectionModel", convectionLaws(), r.deflt("convectionModel")).value;
+    s.mapping = selectModel(d, "cellVoidFraction", cellMappings(), r.deflt("cellVoidFraction")).value;
+    const auto own =
+        selectModel(d, "particleVoidFraction", particleVoidFractions(), r.deflt("particleVoidFraction"));
     s.particleVoidFraction.REV = own.value == ParticleVoidFraction::REV;
     if (s.particleVoidFraction.REV)
     {

@@ -1,6 +1,7 @@
 #include "demWalls.H"
 #include "parallel/wholePatch.H"
 #include "cloudSettings.H"
+#include "propertiesKeywords.H"
 #include "vectorConversion.H"
 
 #include "labelIOList.H"
@@ -93,6 +94,28 @@ const dictionary* wallEntry(const dictionary& wallsDict, const polyPatch& pp)
     return wd;
 }
 
+// Every entry of walls {} names a patch (literally or as a regular expression): an entry
+// that names none (a misspelt patch) would be ignored, and its wall missing
+void requireEveryEntryUsed(const fvMesh& mesh, const dictionary& wallsDict)
+{
+    const wordList patches(mesh.boundaryMesh().names());
+    for (const entry& e : wallsDict)
+    {
+        bool used = false;
+        for (const word& name : patches)
+        {
+            used = used || (e.keyword().isPattern() ? e.keyword().match(name) : e.keyword() == name);
+        }
+        if (!used)
+        {
+            FatalIOErrorInFunction(wallsDict)
+                << "walls entry " << e.keyword() << " names no patch of the mesh; did you mean "
+                << nearestKeyword(e.keyword(), patches) << "?" << nl
+                << "    Patches: " << patches << nl << exit(FatalIOError);
+        }
+    }
+}
+
 } // namespace
 
 
@@ -100,6 +123,7 @@ void Foam::addDEMWalls(const fvMesh& mesh, const dictionary& dict, thermalDEM::S
 {
     const dictionary& wallsDict = dict.subDict("walls");
     const auto& mats = sys.materials();
+    requireEveryEntryUsed(mesh, wallsDict);
 
     for (const polyPatch& pp : mesh.boundaryMesh())
     {
@@ -108,7 +132,8 @@ void Foam::addDEMWalls(const fvMesh& mesh, const dictionary& dict, thermalDEM::S
 
         thermalDEM::TriangleWall w;
         w.name = pp.name();
-        const word matName = wd->get<word>("material");
+        keywordReader r(*wd, propertiesKeywords::wall());
+        const word matName = r.get<word>("material");
         w.material = mats.index(matName);
         if (w.material < 0)
         {
@@ -117,18 +142,29 @@ void Foam::addDEMWalls(const fvMesh& mesh, const dictionary& dict, thermalDEM::S
                 << "    Valid materials are: " << dict.subDict("materials").sortedToc()
                 << nl << exit(FatalIOError);
         }
-        w.rigid = wd->getOrDefault<bool>("rigid", true);
+        w.rigid = r.get<bool>("rigid");
         w.thermal.adiabatic = selectModel
         (
-            *wd, "thermal", wallThermalModels(), "adiabatic", "walls." + pp.name() + ".thermal"
+            *wd, "thermal", wallThermalModels(), r.deflt("thermal"), "walls." + pp.name() + ".thermal"
         ).value;
-        if (!w.thermal.adiabatic) w.thermal.T = wd->get<scalar>("T");
+        if (!w.thermal.adiabatic)
+        {
+            w.thermal.T = r.get<scalar>("T");
+            if (!(std::isfinite(w.thermal.T) && w.thermal.T > 0))
+            {
+                FatalIOErrorInFunction(*wd)
+                    << "wall " << pp.name() << ": T " << w.thermal.T << " is not valid;"
+                    << " expected a finite temperature > 0 [K]" << nl << exit(FatalIOError);
+            }
+        }
+        const bool plane = r.get<bool>("plane");
+        Info<< "thermalDEM: wall " << pp.name() << ": " << r.str().c_str() << nl;
 
         pointField pts(pp.localPoints());
         faceList faces(pp.localFaces());
         wholePatch(mesh, pp, pts, faces);
 
-        if (wd->getOrDefault<bool>("plane", false))
+        if (plane)
         {
             addPlanes(wallsDict, pp.name(), pts, faces, w, sys);
             continue;
