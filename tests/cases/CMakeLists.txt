@@ -36,7 +36,20 @@ thermalDEM_add_case_test(wallHeatTransfer
 foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedModelCoeffs
         unknownParticleVoidFraction badRestitution demStepAboveLimit cfdStepNotMultiple
         bothDEMStepKeywords subStepsAboveLimit couplingStepAboveLimit
-        particleOutsideMesh missingWallEntry porosityBelowFloor)
+        particleOutsideMesh missingWallEntry porosityBelowFloor
+        # values the set-up divides by or the laws refuse
+        particleDiameterZero materialDensityZero materialCpZero dragChiNegative revRadiusZero
+        fluidCpZero fluidNuNegative fluidRhoNegative fluidKappaZero fluidKappaNegative
+        # strict dictionaries: an unknown keyword names the nearest valid one
+        misspeltOptionalKeyword misspeltConduction misspeltAlphaMin misspeltMaterialKeyword
+        misspeltParticlesKeyword misspeltFillKeyword misspeltWallKeyword
+        # once silently accepted
+        emptyProperties headerlessProperties wallEntryNoPatch fillNumberNegative emptyPositions
+        particleTemperatureZero wallTemperatureNegative inletTemperatureNegative alphaAtStart
+        # restarts: every list as long as the positions, nothing re-created from constant/
+        restartTEmpty restartTShort restartIdShort restartOmegaShort restartQShort
+        restartWithoutCloud restartWithoutCloudOrMarker restartWithoutExactPositions
+        restartWithoutContactHistory)
     thermalDEM_add_case_test(badInput.${variant}
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
 endforeach()

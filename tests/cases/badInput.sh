@@ -2,7 +2,8 @@
 # Bad input stops cleanly with a message that names what is wrong: each variant spoils one
 # thing of the heatingBed case and requires (1) a non-zero exit, (2) every listed piece of
 # text in the log (file, keyword, value, what would be valid), (3) for errors met after the
-# run has advanced, the state at that time written (nothing lost).
+# run has advanced, the state at that time written (nothing lost). Restart variants first
+# run the case to t = 0.002 (written), then spoil the written state and continue.
 #   badInput.sh <variant> <workdir>
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -11,6 +12,33 @@ source "$here/../../etc/bashrc"
 rm -rf "$work"; cp -r "$here/heatingBed" "$work"; cd "$work"
 props=constant/thermalDEMProperties
 written=""          # a time folder that must exist afterwards
+tp=constant/transportProperties
+cloud=0.002/lagrangian/thermalDEMCloud
+# run 0 -> 0.002 s, written, and set the continuation to 0.004 s
+prerun() {
+    sed -i 's/^endTime .*/endTime         0.002;/; s/^writeInterval .*/writeInterval   0.002;/' \
+        system/controlDict
+    blockMesh > log.blockMesh 2>&1
+    thermalDEMFoam > log.prerun 2>&1 || { tail -20 log.prerun; echo "FAIL: prerun"; exit 1; }
+    [ -f $cloud/T ] || { echo "FAIL: prerun wrote no cloud"; exit 1; }
+    sed -i 's/^endTime .*/endTime         0.004;/' system/controlDict
+}
+# drop the last entry of a written list (one entry short), "N(...)" or uniform "N{...}"
+shorten() {
+    python3 - "$1" <<'PY2'
+import re, sys
+f = sys.argv[1]
+s = open(f).read()
+m = re.search(r'\n(\d+)\{', s)
+if m:
+    s = s[:m.start()] + '\n%d{' % (int(m.group(1)) - 1) + s[m.end():]
+else:
+    m = re.search(r'\n(\d+)\n\(\n', s)
+    lines = s[m.end():].split('\n')
+    s = s[:m.start()] + '\n%d\n(\n' % (int(m.group(1)) - 1) + '\n'.join(lines[1:])
+open(f, 'w').write(s)
+PY2
+}
 case $variant in
 misspeltKeyword)
     sed -i 's/^demDeltaT /demDeltT /' $props
@@ -69,9 +97,120 @@ porosityBelowFloor)
     sed -i 's/^alphaMin        0.3;/alphaMin        0.47;/' $props
     expect=("is below alphaMin 0.47" "was written")
     written=any ;;
+particleDiameterZero)
+    sed -i 's/^    d             0.0015;/    d             0;/' $props
+    expect=("particles d 0 is not valid" "> 0 [m]" "thermalDEMProperties") ;;
+materialDensityZero)
+    sed -i 's/ rho 2700;/ rho 0;/' $props
+    expect=("material aluminium" "rho = 0 is not valid" "thermalDEMProperties") ;;
+materialCpZero)
+    sed -i 's/ Cp 900;/ Cp 0;/' $props
+    expect=("material aluminium" "cp = 0 is not valid" "thermalDEMProperties") ;;
+dragChiNegative)
+    sed -i 's/^dragModel       BrownLawler;/dragModel       BrownLawler;\nBrownLawlerCoeffs { chi -4.75; }/' $props
+    expect=("chi = -4.75 is not valid" ">= 0" "thermalDEMProperties") ;;
+revRadiusZero)
+    sed -i 's/^cellVoidFraction centre;/cellVoidFraction centre;\nparticleVoidFraction REV;\nREVCoeffs { radius 0; }/' $props
+    expect=("REVradius = 0 is not valid" "> 0" "thermalDEMProperties") ;;
+fluidCpZero)
+    sed -i 's/^Cp .*/Cp      0;/' $tp
+    expect=("Cp 0 is not valid" "> 0 [J/(kg K)]" "transportProperties") ;;
+fluidNuNegative)
+    sed -i 's/^nu .*/nu      -1e-6;/' $tp
+    expect=("nu -1e-06 is not valid" "> 0 [m2/s]" "transportProperties") ;;
+fluidRhoNegative)
+    sed -i 's/^rho .*/rho     -1000;/' $tp
+    expect=("rho -1000 is not valid" "> 0 [kg/m3]" "transportProperties") ;;
+fluidKappaZero)
+    sed -i 's/^kappa .*/kappa   0;/' $tp
+    expect=("kappa 0 is not valid" "> 0 [W/(m K)]" "transportProperties") ;;
+fluidKappaNegative)
+    sed -i 's/^kappa .*/kappa   -0.6;/' $tp
+    expect=("kappa -0.6 is not valid" "> 0 [W/(m K)]" "transportProperties") ;;
+misspeltOptionalKeyword)
+    sed -i 's/^dragModel       BrownLawler;/dragModel       BrownLawler;\ncollectiveRespnse no;/' $props
+    expect=("Unknown keyword collectiveRespnse in thermalDEMProperties" "did you mean collectiveResponse?" "thermalDEMProperties") ;;
+misspeltConduction)
+    sed -i 's/^conduction      yes;/conductoin      no;/' $props
+    expect=("Unknown keyword conductoin in thermalDEMProperties" "did you mean conduction?" "thermalDEMProperties") ;;
+misspeltAlphaMin)
+    sed -i 's/^alphaMin        0.3;/alphaMn         0.3;/' $props
+    expect=("Unknown keyword alphaMn in thermalDEMProperties" "did you mean alphaMin?" "thermalDEMProperties") ;;
+misspeltMaterialKeyword)
+    sed -i 's/ lambda 237;/ lamda 237;/' $props
+    expect=("Unknown keyword lamda in thermalDEMProperties.materials.aluminium" "did you mean lambda?" "Valid keywords of materials.<name>") ;;
+misspeltParticlesKeyword)
+    sed -i 's/^    T             298.15;/    T             298.15;\n    frozn         yes;/' $props
+    expect=("Unknown keyword frozn in thermalDEMProperties.particles" "did you mean frozen?" "thermalDEMProperties") ;;
+misspeltFillKeyword)
+    sed -i 's/^    positionsFile particlePositions;/    fill { min (0 0 0); max (0.012 0.012 0.03); number 10; seeed 2; }/' $props
+    expect=("Unknown keyword seeed in thermalDEMProperties.particles.fill" "did you mean seed?" "thermalDEMProperties") ;;
+misspeltWallKeyword)
+    sed -i 's/^    walls { material aluminium; rigid yes;/    walls { material aluminium; rigd yes;/' $props
+    expect=("Unknown keyword rigd in thermalDEMProperties.walls.walls" "did you mean rigid?" "thermalDEMProperties") ;;
+emptyProperties)
+    : > $props
+    expect=("constant/thermalDEMProperties exists but is not a dictionary" "remove it to solve the fluid alone") ;;
+headerlessProperties)
+    sed -i '/^FoamFile/,/^}/d' $props
+    expect=("constant/thermalDEMProperties exists but is not a dictionary" "FoamFile header") ;;
+wallEntryNoPatch)
+    sed -i 's/^    inlet { material/    inlte { material/' $props
+    expect=("walls entry inlte names no patch" "did you mean inlet?" "thermalDEMProperties") ;;
+fillNumberNegative)
+    sed -i 's/^    positionsFile particlePositions;/    fill { min (0 0 0); max (0.012 0.012 0.03); number -5; }/' $props
+    expect=("fill number -5 is not valid" ">= 1" "thermalDEMProperties") ;;
+emptyPositions)
+    python3 -c "
+f = 'constant/particlePositions'; s = open(f).read()
+open(f, 'w').write(s[:s.index('\n294\n(')] + '\n0()\n')"
+    expect=("holds no particle" "positionsFile particlePositions" "thermalDEMProperties") ;;
+particleTemperatureZero)
+    sed -i 's/^    T             298.15;/    T             0;/' $props
+    expect=("particles T 0 is not valid" "> 0 [K]" "thermalDEMProperties") ;;
+wallTemperatureNegative)
+    sed -i 's/^    walls { material aluminium; rigid yes; thermal adiabatic; }/    walls { material aluminium; rigid yes; thermal fixedTemperature; T -5; }/' $props
+    expect=("wall walls: T -5 is not valid" "> 0 [K]" "thermalDEMProperties") ;;
+inletTemperatureNegative)
+    sed -i 's/value uniform 353.15;/value uniform -353.15;/' 0/T
+    expect=("patch inlet holds T -353.15" "> 0 [K]" "0/T") ;;
+alphaAtStart)
+    sed 's/object .*/object alpha;/; s/^internalField .*/internalField uniform 1;/' 0/T > 0/alpha
+    expect=("0/alpha is present, but there is no cloud at t = 0" "Remove 0/alpha") ;;
+restartTEmpty)
+    prerun
+    python3 -c "
+import re; f = '$cloud/T'; s = open(f).read()
+m = re.search(r'\n\d+\n\(\n', s); e = s.index(')', m.end())
+open(f, 'w').write(s[:m.start()] + '\n0()\n' + s[e + 1:])"
+    expect=("T holds 0 entries but the positions hold 294 particles" "$cloud") ;;
+restartTShort)
+    prerun; shorten $cloud/T
+    expect=("T holds 293 entries but the positions hold 294 particles" "$cloud") ;;
+restartIdShort)
+    prerun; shorten $cloud/id
+    expect=("id holds 293 entries but the positions hold 294 particles" "$cloud") ;;
+restartOmegaShort)
+    prerun; shorten $cloud/omega
+    expect=("omega holds 293 entries but the positions hold 294 particles" "$cloud") ;;
+restartQShort)
+    prerun; shorten $cloud/Q
+    expect=("Q holds 293 entries but the positions hold 294 particles" "$cloud") ;;
+restartWithoutCloud)
+    prerun; rm -r 0.002/lagrangian
+    expect=("the cloud thermalDEMCloud was written with 294 particles but 0 were read" "not re-created from constant/") ;;
+restartWithoutCloudOrMarker)
+    prerun; rm -r 0.002/lagrangian 0.002/uniform/thermalDEMCloud
+    expect=("restart at t = 0.002 has no cloud" "not re-created from constant/") ;;
+restartWithoutExactPositions)
+    prerun; rm $cloud/position
+    expect=("position (the exact centres) is missing" "$cloud") ;;
+restartWithoutContactHistory)
+    prerun; rm $cloud/contactHistory
+    expect=("contactHistory is missing" "$cloud") ;;
 *) echo "unknown variant $variant"; exit 2 ;;
 esac
-blockMesh > log.blockMesh 2>&1
+[ -f constant/polyMesh/faces ] || blockMesh > log.blockMesh 2>&1
 if thermalDEMFoam > log.thermalDEMFoam 2>&1; then
     echo "FAIL: $variant: the run did not stop"; exit 1
 fi

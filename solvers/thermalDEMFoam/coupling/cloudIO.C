@@ -2,6 +2,7 @@
 #include "vectorConversion.H"
 
 #include "IOField.H"
+#include "IOdictionary.H"
 #include "OFstream.H"
 #include "labelIOField.H"
 #include "passiveParticleCloud.H"
@@ -74,6 +75,34 @@ void Foam::cloudIO::writeParticles
         o->write();
     }
     writeContactHistory(c.objectPath()/"contactHistory", sys);
+
+    // the marker last, on every rank (decomposePar and reconstructPar copy uniform/)
+    IOdictionary marker
+    (
+        IOobject
+        (
+            cloudName, mesh.time().timeName(), "uniform", mesh,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        )
+    );
+    marker.add("nParticles", returnReduce(np, sumOp<label>()));
+    marker.regIOobject::write();
+}
+
+
+Foam::label Foam::cloudIO::writtenParticles(const fvMesh& mesh, const word& cloudName)
+{
+    IOobject io
+    (
+        cloudName, mesh.time().timeName(), "uniform", mesh,
+        IOobject::MUST_READ, IOobject::NO_WRITE, false
+    );
+    label n = -1;
+    if (io.typeHeaderOk<IOdictionary>(true))
+    {
+        n = IOdictionary(io).get<label>("nParticles");
+    }
+    return returnReduce(n, maxOp<label>());
 }
 
 
@@ -100,6 +129,14 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::cloudIO::readRestartState
         time.globalPath()/time.timeName()/cloud::prefix/cloudName/"contactHistory";
     if (isFile(local)) s->history = readContactHistory(local);
     else if (isFile(global)) s->history = readContactHistory(global);
+    else
+    {
+        FatalErrorInFunction
+            << "restart from " << cloudDir << ": contactHistory is missing (here and in "
+            << global.path() << "), but the cloud was written with its restart state" << nl
+            << "    Without it the contacts restart without their tangential history:"
+            << " restore it, or restart from an earlier time" << nl << exit(FatalError);
+    }
     return s;
 }
 

@@ -10,7 +10,10 @@ Description
     id), and the restart state beyond them: exact centres (position), the
     last step's force, torque and heat rate (f, torque, Q: velocity Verlet
     starts from them) and the contact histories (contactHistory, one
-    touching contact a line).
+    touching contact a line). Last, on every rank, <time>/uniform/<cloudName>
+    (nParticles: the particles of all ranks): a restart checks that the ranks
+    read that many, so that a cloud missing on one rank is not taken for an
+    empty rank, and a time whose write did not finish has no marker.
 \*---------------------------------------------------------------------------*/
 #ifndef cloudIO_H
 #define cloudIO_H
@@ -45,6 +48,10 @@ void writeParticles
     const thermalDEM::System& sys,
     const std::vector<long>& cell
 );
+
+//- The number of particles of all ranks written at the start time (<time>/uniform/
+//  <cloudName>), -1 when no rank has that record
+label writtenParticles(const fvMesh& mesh, const word& cloudName);
 
 //- The restart state of the cloud registry c (read from its time), in cloudDir; the
 //  contact history of a decomposed serial state is read from the undecomposed case

@@ -1,19 +1,52 @@
 #include "particleSources.H"
 #include "vectorConversion.H"
+#include "propertiesKeywords.H"
 
 #include "IFstream.H"
 #include "labelIOField.H"
 #include "passiveParticleCloud.H"
 #include "scalarIOField.H"
 #include "vectorIOField.H"
+#include "volFields.H"
 
 #include <array>
+#include <cmath>
 #include <map>
 
 namespace
 {
 
 using namespace Foam;
+
+// A value of particles {} that the particles divide by or take as a temperature: finite, > 0
+scalar positive(const dictionary& pd, keywordReader& r, const word& key, const char* unit)
+{
+    const scalar v = r.get<scalar>(key);
+    if (!(std::isfinite(v) && v > 0))
+    {
+        FatalIOErrorInFunction(pd)
+            << "particles " << key << " " << v << " is not valid; expected a finite value > 0 "
+            << unit << nl << exit(FatalIOError);
+    }
+    return v;
+}
+
+
+// Every list of a restart holds one entry per particle of the positions: a list of another
+// length (a truncated or mixed-up write) is refused, naming the file and both lengths
+template<class List>
+void requireLength(const List& l, const word& name, label n, const fileName& cloudDir)
+{
+    if (l.size() != n)
+    {
+        FatalErrorInFunction
+            << "restart from " << cloudDir << ": " << name << " holds " << l.size()
+            << " entries but the positions hold " << n << " particles" << nl
+            << "    (" << (cloudDir/name) << " truncated, or written by another run?)"
+            << nl << exit(FatalError);
+    }
+}
+
 
 // The initial state of the particles, one entry each
 struct particleSet
@@ -34,11 +67,13 @@ struct particleSet
 
 
 // The cloud written at the start time, with the restart state when written by this solver
+// (ours: the marker is there, so the exact state must be too)
 particleSet readCloud
 (
     const fvMesh& mesh,
     const word& cloudName,
     const fileName& cloudDir,
+    bool ours,
     autoPtr<cloudIO::restartState>& restart
 )
 {
@@ -61,22 +96,48 @@ particleSet readCloud
     s.T = scalarIOField(read("T"));
     s.id = labelIOField(read("id"));
     // exact state beyond OpenFOAM's barycentric positions, when written by us
+    if (ours && s.x.size() && !isFile(cloudDir/"position"))
+    {
+        FatalErrorInFunction
+            << "restart from " << cloudDir << ": position (the exact centres) is missing,"
+            << " but this solver wrote the cloud with its restart state" << nl
+            << "    Without it the restart is not exact: restore it, or restart from an"
+            << " earlier time" << nl << exit(FatalError);
+    }
     if (isFile(cloudDir/"position"))
     {
         s.x = vectorIOField(read("position"));
+        requireLength(s.x, "position", c.size(), cloudDir);
         restart = cloudIO::readRestartState(c, cloudDir, cloudName);
     }
-    if (s.x.size() != s.d.size() || s.x.size() != s.v.size())
+    const label n = s.x.size();
+    requireLength(s.v, "U", n, cloudDir);
+    requireLength(s.omega, "omega", n, cloudDir);
+    requireLength(s.d, "d", n, cloudDir);
+    requireLength(s.T, "T", n, cloudDir);
+    requireLength(s.id, "id", n, cloudDir);
+    if (restart.valid())
     {
-        FatalErrorInFunction
-            << "restart from " << cloudDir << ": the cloud's positions hold "
-            << s.x.size() << " particles but d holds " << s.d.size() << " and U "
-            << s.v.size() << nl
-            << "    (a cloud written without OpenFOAM's 'coordinates' file, or a"
-            << " truncated write?)" << nl << exit(FatalError);
+        requireLength(restart->f, "f", n, cloudDir);
+        requireLength(restart->torque, "torque", n, cloudDir);
+        requireLength(restart->Q, "Q", n, cloudDir);
     }
     Info<< "thermalDEM: restarting " << s.x.size() << " particles from " << cloudDir << nl;
     return s;
+}
+
+
+// A positions file with no particle is refused (a run without particles has no
+// thermalDEMProperties)
+void noParticles(const dictionary& pd, const word& file, label n)
+{
+    if (n == 0)
+    {
+        FatalIOErrorInFunction(pd)
+            << "positionsFile " << file << ": constant/" << file << " holds no particle" << nl
+            << "    Give it the particles' centres, or remove constant/thermalDEMProperties"
+            << " to solve the fluid alone" << nl << exit(FatalIOError);
+    }
 }
 
 
@@ -96,6 +157,7 @@ particleSet readPositionsFile
     if (!Pstream::parRun())
     {
         s.x = vectorIOField(IOobject(file, mesh.time().constant(), mesh, IOobject::MUST_READ));
+        noParticles(pd, file, s.x.size());
         s.id = identity(s.x.size());
         return s;
     }
@@ -109,6 +171,7 @@ particleSet readPositionsFile
     IOobject hdr(file, mesh.time().constant(), mesh);
     hdr.readHeader(is);
     const label nAll = readLabel(is);
+    noParticles(pd, file, nAll);
     is.readBegin("positionsFile");
     DynamicList<point> kept;
     DynamicList<label> ids;
@@ -138,10 +201,19 @@ particleSet readPositionsFile
 // generator, not the library's distributions, so every machine gets the same bed).
 vectorField fillRegion(const dictionary& fd, scalar r, const particleLocator& locator)
 {
-    const vector lo = fd.get<vector>("min") + vector::uniform(r);
-    const vector hi = fd.get<vector>("max") - vector::uniform(r);
-    const label n = fd.get<label>("number");
-    std::uint64_t state = fd.getOrDefault<label>("seed", 1);
+    keywordReader kr(fd, propertiesKeywords::fill());
+    const vector lo = kr.get<vector>("min") + vector::uniform(r);
+    const vector hi = kr.get<vector>("max") - vector::uniform(r);
+    const label n = kr.get<label>("number");
+    const label seed = kr.get<label>("seed");
+    Info<< "thermalDEM: particles.fill: " << kr.str().c_str() << nl;
+    if (n < 1)
+    {
+        FatalIOErrorInFunction(fd)
+            << "fill number " << n << " is not valid; expected a whole number >= 1" << nl
+            << exit(FatalIOError);
+    }
+    std::uint64_t state = seed;
     auto uniform = [&state]()
     {
         state = state*6364136223846793005ULL + 1442695040888963407ULL;     // Knuth's MMIX LCG
@@ -253,6 +325,67 @@ void keepLocal(particleSet& s, const particleLocator& locator)
     }
 }
 
+// The ranks together read the number of particles the marker counts (when there is one)
+void requireAllRead(const fvMesh& mesh, const word& cloudName, label nLocal, label nWritten)
+{
+    labelList perRank(Pstream::nProcs(), 0);
+    perRank[Pstream::myProcNo()] = nLocal;
+    Pstream::gatherList(perRank);
+    Pstream::scatterList(perRank);
+    const label nRead = sum(perRank);
+    if (nWritten >= 0 && nRead != nWritten)
+    {
+        FatalErrorInFunction
+            << "restart at t = " << mesh.time().timeName() << ": the cloud " << cloudName
+            << " was written with " << nWritten << " particles but " << nRead
+            << " were read (per rank: " << perRank << ")" << nl
+            << "    " << mesh.time().timeName()/cloud::prefix/cloudName
+            << " is missing or incomplete on a rank: restore it, or restart from an"
+            << " earlier time; the particles are not re-created from constant/" << nl
+            << exit(FatalError);
+    }
+}
+
+
+// A start time later than the case's first time is a restart: its particles come from the
+// cloud written there, never silently re-created from constant/
+void refuseFreshStartAfterFirstTime(const fvMesh& mesh, const word& cloudName)
+{
+    const instantList times = mesh.time().times();
+    const bool later = times.size() && mesh.time().value() > times.first().value();
+    if (returnReduce(later, orOp<bool>()))
+    {
+        FatalErrorInFunction
+            << "restart at t = " << mesh.time().timeName() << " has no cloud: "
+            << mesh.time().timeName()/cloud::prefix/cloudName << " is missing on every rank"
+            << nl << "    The particles are not re-created from constant/ at a later time:"
+            << " restore the cloud, restart from a time that has one, or start afresh"
+            << " from t = " << times.first().name() << nl << exit(FatalError);
+    }
+}
+
+
+// Particles created from constant/ at the start time: a fluid fraction or drag source found
+// there (left by another run, or copied with the fields) would be read as restart state of
+// particles that do not exist
+void refuseCouplingFields(const fvMesh& mesh)
+{
+    for (const word name : {"alpha", "dragSource"})
+    {
+        IOobject io(name, mesh.time().timeName(), mesh, IOobject::MUST_READ);
+        const std::string f = mesh.time().timeName() + "/" + name;
+        if (returnReduce(io.typeHeaderOk<volScalarField>(false), orOp<bool>()))
+        {
+            FatalErrorInFunction
+                << f.c_str() << " is present, but there is no cloud at t = "
+                << mesh.time().timeName() << ": the particles are created from"
+                << " constant/thermalDEMProperties, and " << name << " is computed from them"
+                << nl << "    Remove " << f.c_str() << " (a leftover of another run?)" << nl
+                << exit(FatalError);
+        }
+    }
+}
+
 } // namespace
 
 
@@ -266,7 +399,8 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
 )
 {
     const dictionary& pd = dict.subDict("particles");
-    const word matName = pd.get<word>("material");
+    keywordReader r(pd, propertiesKeywords::particles());
+    const word matName = r.get<word>("material");
     const int material = sys.materials().index(matName);
     if (material < 0)
     {
@@ -286,23 +420,35 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
     const bool written =
         isFile(cloudDir/"positions") || isFile(cloudDir/"coordinates")
      || isFile(cloudDir/"position");
-    if (returnReduce(written, orOp<bool>()))
+    // The marker written last counts the particles of all ranks: a cloud missing on one rank
+    // (deleted, or a write cut short) is not taken for an empty rank.
+    const label nWritten = cloudIO::writtenParticles(mesh, cloudName);
+    if (returnReduce(written, orOp<bool>()) || nWritten >= 0)
     {
-        s = readCloud(mesh, cloudName, cloudDir, restart);
-    }
-    else if (pd.found("fill"))
-    {
-        s.x = fillRegion(pd.subDict("fill"), 0.5*pd.get<scalar>("d"), locator);
-        s.id = identity(s.x.size());
-        s.uniform(pd.get<scalar>("d"), pd.get<scalar>("T"));
-        keepLocal(s, locator);
+        s = readCloud(mesh, cloudName, cloudDir, nWritten >= 0, restart);
+        requireAllRead(mesh, cloudName, s.x.size(), nWritten);
     }
     else
     {
-        s = readPositionsFile(mesh, pd, locator);
-        s.uniform(pd.get<scalar>("d"), pd.get<scalar>("T"));
+        refuseFreshStartAfterFirstTime(mesh, cloudName);
+        refuseCouplingFields(mesh);
+        const scalar d = positive(pd, r, "d", "[m]"), T = positive(pd, r, "T", "[K]");
+        if (pd.found("fill"))
+        {
+            s.x = fillRegion(pd.subDict("fill"), 0.5*d, locator);
+            s.id = identity(s.x.size());
+            s.uniform(d, T);
+            keepLocal(s, locator);
+        }
+        else
+        {
+            s = readPositionsFile(mesh, pd, locator);
+            s.uniform(d, T);
+            r.add("positionsFile", pd.get<word>("positionsFile"), true);
+        }
     }
 
+    Info<< "thermalDEM: particles: " << r.str().c_str() << nl;
     for (label i = 0; i < s.x.size(); ++i)
     {
         thermalDEM::ParticleInit pi;
