@@ -27,6 +27,7 @@ Description
 #include "fluidInput.H"
 #include "bedReport.H"
 #include "turbulentPrandtl.H"
+#include "stopSignals.H"
 
 int main(int argc, char *argv[])
 {
@@ -50,6 +51,7 @@ int main(int argc, char *argv[])
     #include "setInitialCoupledDeltaT.H"
 
     turbulence->validate();
+    stopSignals signals(runTime);   // SIGTERM, SIGINT: write the next step and stop
     bed.write(cloud, Tptr.get(), 0);
 
     Info<< "\nStarting time loop\n" << endl;
@@ -59,6 +61,7 @@ int main(int argc, char *argv[])
 
     while (runTime.run())
     {
+        signals.poll();
         #include "readTimeControls.H"
         #include "CourantNo.H"
         #include "setCoupledDeltaT.H"

@@ -72,6 +72,11 @@ thermalDEM_add_case_test(restart.parallel PROCS 2
 thermalDEM_add_case_test(restart.emptyRank PROCS 2
     COMMAND ${cases}/restartEmptyRank.sh ${work}/restart.emptyRank)
 
+# SIGTERM and SIGINT write the state reached and stop; the run continues from it
+foreach(sig TERM INT)
+    thermalDEM_add_case_test(stopSignal.${sig} COMMAND ${cases}/stopSignal.sh ${sig} ${work}/stopSignal.${sig})
+endforeach()
+
 # verification tutorials, run in a scratch copy
 foreach(tutorial singleParticleHeating packedBedSchumann contactConduction)
     thermalDEM_add_case_test(tutorial.${tutorial}
