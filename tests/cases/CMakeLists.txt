@@ -49,10 +49,13 @@ foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedMo
         # restarts: every list as long as the positions, nothing re-created from constant/
         restartTEmpty restartTShort restartIdShort restartOmegaShort restartQShort
         restartWithoutCloud restartWithoutCloudOrMarker restartWithoutExactPositions
-        restartWithoutContactHistory)
+        restartWithoutContactHistory restartUnfinishedWrite)
     thermalDEM_add_case_test(badInput.${variant}
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
 endforeach()
+# ... on 2 ranks: one processor's cloud missing stops every rank (no hang)
+thermalDEM_add_case_test(badInput.restartOneRankCloudMissing PROCS 2
+    COMMAND ${cases}/badInput.sh restartOneRankCloudMissing ${work}/badInput.restartOneRankCloudMissing)
 
 # steps chosen for the user (demDeltaT auto, demSubSteps, adjustTimeStep): the chosen steps
 # and the limits that bound them, and bit for bit the run with those steps given by hand

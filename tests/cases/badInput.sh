@@ -14,13 +14,22 @@ props=constant/thermalDEMProperties
 written=""          # a time folder that must exist afterwards
 tp=constant/transportProperties
 cloud=0.002/lagrangian/thermalDEMCloud
+np=1                # ranks (a parallel variant decomposes the case in x, as parallelBed)
+solve() {
+    if [ $np = 1 ]; then thermalDEMFoam
+    else timeout 300 mpirun -np $np thermalDEMFoam -parallel; fi
+}
 # run 0 -> 0.002 s, written, and set the continuation to 0.004 s
 prerun() {
     sed -i 's/^endTime .*/endTime         0.002;/; s/^writeInterval .*/writeInterval   0.002;/' \
         system/controlDict
     blockMesh > log.blockMesh 2>&1
-    thermalDEMFoam > log.prerun 2>&1 || { tail -20 log.prerun; echo "FAIL: prerun"; exit 1; }
-    [ -f $cloud/T ] || { echo "FAIL: prerun wrote no cloud"; exit 1; }
+    if [ $np != 1 ]; then
+        cp "$here/parallelBed/system/decomposeParDict" system/
+        decomposePar > log.decomposePar 2>&1
+    fi
+    solve > log.prerun 2>&1 || { tail -20 log.prerun; echo "FAIL: prerun"; exit 1; }
+    [ $np != 1 ] || [ -f $cloud/T ] || { echo "FAIL: prerun wrote no cloud"; exit 1; }
     sed -i 's/^endTime .*/endTime         0.004;/' system/controlDict
 }
 # drop the last entry of a written list (one entry short), "N(...)" or uniform "N{...}"
@@ -208,11 +217,23 @@ restartWithoutExactPositions)
 restartWithoutContactHistory)
     prerun; rm $cloud/contactHistory
     expect=("contactHistory is missing" "$cloud") ;;
+restartUnfinishedWrite)
+    # killed while writing: the cloud's marker (written last) and its last files missing
+    prerun; rm 0.002/uniform/thermalDEMCloud $cloud/contactHistory
+    expect=("has no \"0.002/uniform/thermalDEMCloud\", which is written last" "did not finish" "Restart from the time before (0") ;;
+restartOneRankCloudMissing)
+    # 2 ranks, processor0's cloud deleted: every rank must stop (no hang, no particle lost)
+    np=2; prerun; rm -r processor0/$cloud
+    [ -f processor1/$cloud/position ] || { echo "FAIL: processor1 holds no cloud (vacuous)"; exit 1; }
+    expect=("was written with 294 particles but" "per rank: 2(0 " "not re-created from constant/") ;;
 *) echo "unknown variant $variant"; exit 2 ;;
 esac
 [ -f constant/polyMesh/faces ] || blockMesh > log.blockMesh 2>&1
-if thermalDEMFoam > log.thermalDEMFoam 2>&1; then
+if solve > log.thermalDEMFoam 2>&1; then
     echo "FAIL: $variant: the run did not stop"; exit 1
+fi
+if [ $np != 1 ] && grep -q "^Time = " log.thermalDEMFoam; then
+    echo "FAIL: $variant: the run stepped before stopping"; exit 1
 fi
 status=0
 for e in "${expect[@]}"; do

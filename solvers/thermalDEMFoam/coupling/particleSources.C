@@ -365,6 +365,28 @@ void refuseFreshStartAfterFirstTime(const fvMesh& mesh, const word& cloudName)
 }
 
 
+// A cloud at a restart time without the marker written last: its write did not finish
+// (a run killed while writing), and some of its files may be missing or cut short
+void refuseUnfinishedWrite(const fvMesh& mesh, const word& cloudName)
+{
+    const instantList times = mesh.time().times();
+    label k = times.size() - 1;
+    while (k > 0 && times[k].value() >= mesh.time().value()) --k;
+    const bool later = times.size() && mesh.time().value() > times.first().value();
+    if (returnReduce(later, orOp<bool>()))
+    {
+        FatalErrorInFunction
+            << "restart at t = " << mesh.time().timeName() << ": the cloud "
+            << mesh.time().timeName()/cloud::prefix/cloudName << " has no "
+            << mesh.time().timeName()/"uniform"/cloudName << ", which is written last:"
+            << " its write did not finish (the run was killed while writing?)" << nl
+            << "    Restart from the time before (" << times[k].name()
+            << ": startFrom startTime; startTime " << times[k].name() << ";) or remove "
+            << mesh.time().timeName() << nl << exit(FatalError);
+    }
+}
+
+
 // Particles created from constant/ at the start time: a fluid fraction or drag source found
 // there (left by another run, or copied with the fields) would be read as restart state of
 // particles that do not exist
@@ -425,6 +447,7 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
     const label nWritten = cloudIO::writtenParticles(mesh, cloudName);
     if (returnReduce(written, orOp<bool>()) || nWritten >= 0)
     {
+        if (nWritten < 0) refuseUnfinishedWrite(mesh, cloudName);
         s = readCloud(mesh, cloudName, cloudDir, nWritten >= 0, restart);
         requireAllRead(mesh, cloudName, s.x.size(), nWritten);
     }
