@@ -186,6 +186,18 @@ inletTemperatureNegative)
 alphaAtStart)
     sed 's/object .*/object alpha;/; s/^internalField .*/internalField uniform 1;/' 0/T > 0/alpha
     expect=("0/alpha is present, but there is no cloud at t = 0" "Remove 0/alpha") ;;
+initialOverlap)
+    # one more particle 1.44 mm from the first (d 1.5 mm: overlap 0.08 of the radius)
+    python3 - <<'PY2'
+import re
+f = 'constant/particlePositions'
+s = open(f).read()
+m = re.search(r'\n294\n\(\n\(([^)]*)\)', s)
+x = [float(v) for v in m.group(1).split()]
+s = s.replace('\n294\n(', '\n295\n(').rstrip()
+open(f, 'w').write(s[:-1] + '(%.9g %.9g %.9g)\n)\n' % (x[0] + 1.44e-3, x[1], x[2]))
+PY2
+    expect=("initial overlap / smaller radius = 0.08" "maxInitialOverlap = 0.05" "thermalDEMProperties") ;;
 restartTEmpty)
     prerun
     python3 -c "

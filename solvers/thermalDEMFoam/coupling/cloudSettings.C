@@ -71,6 +71,7 @@ thermalDEM::DEMSettings readDEMSettings(const dictionary& d, scalar dt, const ve
     s.impactHeating = r.get<bool>("impactHeating");
     s.maxImpactSpeed = r.get<scalar>("maxImpactSpeed");
     s.allowUnstableTimeStep = r.get<bool>("allowUnstableTimeStep");
+    s.maxInitialOverlap = r.get<scalar>("maxInitialOverlap");
     Info<< "thermalDEM: DEM settings: " << r.str().c_str() << nl;
     return s;
 }

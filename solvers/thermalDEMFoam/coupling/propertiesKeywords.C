@@ -1,5 +1,7 @@
 #include "propertiesKeywords.H"
 
+#include "thermalDEM/common/error.hpp"
+#include "thermalDEM/dem/settings.hpp"
 #include "thermalDEM/exchange/convection.hpp"
 
 #include <algorithm>
@@ -69,6 +71,8 @@ const Foam::keywordList& Foam::propertiesKeywords::topLevel()
             {"impactHeating", "yes|no", "no", "heat of the contact damping work"},
             {"maxImpactSpeed", "[m/s]", "0", "impact speed for the time step limit; 0: estimated"},
             {"allowUnstableTimeStep", "yes|no", "no", "run on above the DEM step limit (a warning)"},
+            {"maxInitialOverlap", "[-]", thermalDEM::str(thermalDEM::DEMSettings().maxInitialOverlap),
+                "largest overlap / smaller radius of the initial particles (and walls)"},
             {"materials", "dictionary", "", "materials { <name> { E; nu; rho; e; mu; lambda; Cp; } }"},
             {"particles", "dictionary", "", "the particles: material, d, T and their positions"},
             {"walls", "dictionary", "", "the DEM walls: one entry per wall patch"}
