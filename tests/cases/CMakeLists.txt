@@ -46,7 +46,7 @@ foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedMo
         # once silently accepted
         emptyProperties headerlessProperties wallEntryNoPatch fillNumberNegative emptyPositions
         particleTemperatureZero wallTemperatureNegative inletTemperatureNegative alphaAtStart
-        initialOverlap
+        initialOverlap fillTooDense diameterInMillimetres
         # restarts: every list as long as the positions, nothing re-created from constant/
         restartTEmpty restartTShort restartIdShort restartOmegaShort restartQShort
         restartWithoutCloud restartWithoutCloudOrMarker restartWithoutExactPositions

@@ -198,6 +198,13 @@ s = s.replace('\n294\n(', '\n295\n(').rstrip()
 open(f, 'w').write(s[:-1] + '(%.9g %.9g %.9g)\n)\n' % (x[0] + 1.44e-3, x[1], x[2]))
 PY2
     expect=("initial overlap / smaller radius = 0.08" "maxInitialOverlap = 0.05" "thermalDEMProperties") ;;
+fillTooDense)
+    # a million 1.5 mm spheres in 4.3 cm3: a solid fraction of 409, refused at once
+    sed -i 's/^    positionsFile particlePositions;/    fill { min (0 0 0); max (0.012 0.012 0.03); number 1000000; }/' $props
+    expect=("fill number 1000000 of d 0.0015" "solid fraction of 409" "cannot exceed 0.3841" "thermalDEMProperties") ;;
+diameterInMillimetres)
+    sed -i 's/^    d             0.0015;/    d             1.5;/' $props
+    expect=("particles d 1.5 [m] is larger than the mesh" "d 0.0015 for 1.5 mm" "thermalDEMProperties") ;;
 restartTEmpty)
     prerun
     python3 -c "

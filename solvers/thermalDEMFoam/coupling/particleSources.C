@@ -3,6 +3,7 @@
 #include "propertiesKeywords.H"
 
 #include "IFstream.H"
+#include "mathematicalConstants.H"
 #include "labelIOField.H"
 #include "passiveParticleCloud.H"
 #include "scalarIOField.H"
@@ -127,6 +128,21 @@ particleSet readCloud
 }
 
 
+// A particle larger than the whole mesh cannot be in it: d given in mm for m, most often
+// (against the largest extent, so that a slab one particle thick is not refused)
+void requireSmallerThanMesh(const fvMesh& mesh, const dictionary& pd, scalar d)
+{
+    const scalar largest = cmptMax(mesh.bounds().span());
+    if (d > largest)
+    {
+        FatalIOErrorInFunction(pd)
+            << "particles d " << d << " [m] is larger than the mesh, whose largest extent"
+            << " is " << largest << " m (bounds " << mesh.bounds() << ")" << nl
+            << "    d is in metres: d 0.0015 for 1.5 mm" << nl << exit(FatalIOError);
+    }
+}
+
+
 // A positions file with no particle is refused (a run without particles has no
 // thermalDEMProperties)
 void noParticles(const dictionary& pd, const word& file, label n)
@@ -196,6 +212,29 @@ particleSet readPositionsFile
 }
 
 
+// Random sequential addition of equal spheres saturates at a solid fraction of 0.3841 in
+// unbounded space (Torquato, Uche & Stillinger 2006), less in a box with walls: a fill
+// above it can never be placed, and would only be found so after 1000 tries a particle
+// (minutes for a million). Refused at once, against the whole box min..max.
+void requireFillable(const dictionary& fd, label n, scalar r)
+{
+    const scalar saturation = 0.3841;
+    const vector span = fd.get<vector>("max") - fd.get<vector>("min");
+    const scalar box = cmptProduct(span);
+    const scalar solid = n*4.0/3.0*constant::mathematical::pi*pow3(r);
+    if (!(box > 0) || solid > saturation*box)
+    {
+        FatalIOErrorInFunction(fd)
+            << "fill number " << n << " of d " << 2*r << " in the box min "
+            << fd.get<vector>("min") << " max " << fd.get<vector>("max")
+            << " is a solid fraction of " << (box > 0 ? solid/box : GREAT)
+            << ": random filling cannot exceed " << saturation << " (its saturation)" << nl
+            << "    Use a larger box (or fewer particles) and let the particles settle" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
 // Random sequential addition: uniform random centres in the box, kept when they overlap no
 // particle placed before and lie in the mesh. Deterministic for a given seed (its own 64-bit
 // generator, not the library's distributions, so every machine gets the same bed).
@@ -207,6 +246,7 @@ vectorField fillRegion(const dictionary& fd, scalar r, const particleLocator& lo
     const label n = kr.get<label>("number");
     const label seed = kr.get<label>("seed");
     Info<< "thermalDEM: particles.fill: " << kr.str().c_str() << nl;
+    requireFillable(fd, n, r);
     if (n < 1)
     {
         FatalIOErrorInFunction(fd)
@@ -456,6 +496,7 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
         refuseFreshStartAfterFirstTime(mesh, cloudName);
         refuseCouplingFields(mesh);
         const scalar d = positive(pd, r, "d", "[m]"), T = positive(pd, r, "T", "[K]");
+        requireSmallerThanMesh(mesh, pd, d);
         if (pd.found("fill"))
         {
             s.x = fillRegion(pd.subDict("fill"), 0.5*d, locator);
