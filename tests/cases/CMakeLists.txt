@@ -54,9 +54,12 @@ foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedMo
     thermalDEM_add_case_test(badInput.${variant}
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
 endforeach()
-# ... on 2 ranks: one processor's cloud missing stops every rank (no hang)
-thermalDEM_add_case_test(badInput.restartOneRankCloudMissing PROCS 2
-    COMMAND ${cases}/badInput.sh restartOneRankCloudMissing ${work}/badInput.restartOneRankCloudMissing)
+# ... on 2 ranks: one processor's cloud missing stops every rank (no hang); a particle
+# outside the mesh named by its id
+foreach(variant restartOneRankCloudMissing particleOutsideMeshParallel)
+    thermalDEM_add_case_test(badInput.${variant} PROCS 2
+        COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
+endforeach()
 
 # steps chosen for the user (demDeltaT auto, demSubSteps, adjustTimeStep): the chosen steps
 # and the limits that bound them, and bit for bit the run with those steps given by hand

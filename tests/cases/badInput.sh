@@ -97,6 +97,15 @@ assert s.endswith(')')
 open(f, 'w').write(s[:-1] + '(0.006 0.006 0.07)\n)\n')
 PY
     expect=("1 particles are outside the mesh" "first ids: 294") ;;
+particleOutsideMeshParallel)
+    # the same on 2 ranks: the streamed read names the particle no rank holds
+    np=2
+    python3 - <<'PY2'
+f = 'constant/particlePositions'
+s = open(f).read().replace('\n294\n(', '\n295\n(').rstrip()
+open(f, 'w').write(s[:-1] + '(0.006 0.006 0.07)\n)\n')
+PY2
+    expect=("294 of the 295 particles" "1 in no rank's cells (outside the mesh?), first ids: 294") ;;
 missingWallEntry)
     sed -i 's/^    walls { material aluminium; rigid yes; thermal adiabatic; }$//' $props
     expect=("wall patch walls has no entry in walls" "thermalDEMProperties") ;;
@@ -248,6 +257,10 @@ restartOneRankCloudMissing)
 *) echo "unknown variant $variant"; exit 2 ;;
 esac
 [ -f constant/polyMesh/faces ] || blockMesh > log.blockMesh 2>&1
+if [ $np != 1 ] && [ ! -d processor0 ]; then
+    cp "$here/parallelBed/system/decomposeParDict" system/
+    decomposePar > log.decomposePar 2>&1
+fi
 if solve > log.thermalDEMFoam 2>&1; then
     echo "FAIL: $variant: the run did not stop"; exit 1
 fi

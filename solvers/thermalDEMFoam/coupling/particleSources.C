@@ -1,6 +1,7 @@
 #include "particleSources.H"
 #include "vectorConversion.H"
 #include "propertiesKeywords.H"
+#include "restartChecks.H"
 
 #include "IFstream.H"
 #include "mathematicalConstants.H"
@@ -30,22 +31,6 @@ scalar positive(const dictionary& pd, keywordReader& r, const word& key, const c
             << unit << nl << exit(FatalIOError);
     }
     return v;
-}
-
-
-// Every list of a restart holds one entry per particle of the positions: a list of another
-// length (a truncated or mixed-up write) is refused, naming the file and both lengths
-template<class List>
-void requireLength(const List& l, const word& name, label n, const fileName& cloudDir)
-{
-    if (l.size() != n)
-    {
-        FatalErrorInFunction
-            << "restart from " << cloudDir << ": " << name << " holds " << l.size()
-            << " entries but the positions hold " << n << " particles" << nl
-            << "    (" << (cloudDir/name) << " truncated, or written by another run?)"
-            << nl << exit(FatalError);
-    }
 }
 
 
@@ -108,20 +93,20 @@ particleSet readCloud
     if (isFile(cloudDir/"position"))
     {
         s.x = vectorIOField(read("position"));
-        requireLength(s.x, "position", c.size(), cloudDir);
+        restartChecks::requireLength(s.x, "position", c.size(), cloudDir);
         restart = cloudIO::readRestartState(c, cloudDir, cloudName);
     }
     const label n = s.x.size();
-    requireLength(s.v, "U", n, cloudDir);
-    requireLength(s.omega, "omega", n, cloudDir);
-    requireLength(s.d, "d", n, cloudDir);
-    requireLength(s.T, "T", n, cloudDir);
-    requireLength(s.id, "id", n, cloudDir);
+    restartChecks::requireLength(s.v, "U", n, cloudDir);
+    restartChecks::requireLength(s.omega, "omega", n, cloudDir);
+    restartChecks::requireLength(s.d, "d", n, cloudDir);
+    restartChecks::requireLength(s.T, "T", n, cloudDir);
+    restartChecks::requireLength(s.id, "id", n, cloudDir);
     if (restart.valid())
     {
-        requireLength(restart->f, "f", n, cloudDir);
-        requireLength(restart->torque, "torque", n, cloudDir);
-        requireLength(restart->Q, "Q", n, cloudDir);
+        restartChecks::requireLength(restart->f, "f", n, cloudDir);
+        restartChecks::requireLength(restart->torque, "torque", n, cloudDir);
+        restartChecks::requireLength(restart->Q, "Q", n, cloudDir);
     }
     Info<< "thermalDEM: restarting " << s.x.size() << " particles from " << cloudDir << nl;
     return s;
@@ -154,6 +139,30 @@ void noParticles(const dictionary& pd, const word& file, label n)
             << "    Give it the particles' centres, or remove constant/thermalDEMProperties"
             << " to solve the fluid alone" << nl << exit(FatalIOError);
     }
+}
+
+
+// Which of the ids 0..nAll-1 no rank holds, and which two ranks hold (the ids kept here
+// given); collective. The first few of each, for the error message.
+std::string unplacedIds(label nAll, const UList<label>& kept)
+{
+    labelList count(nAll, 0);
+    for (const label i : kept) ++count[i];
+    Pstream::listCombineGather(count, plusEqOp<label>());
+    Pstream::listCombineScatter(count);
+    std::string none, twice;
+    label nNone = 0, nTwice = 0;
+    forAll(count, i)
+    {
+        if (count[i] == 0 && nNone++ < 5) none += " " + std::to_string(i);
+        if (count[i] > 1 && nTwice++ < 5) twice += " " + std::to_string(i);
+    }
+    std::string out;
+    if (nNone) out += " " + std::to_string(nNone) + " in no rank's cells (outside the mesh?), "
+                      "first ids:" + none + ";";
+    if (nTwice) out += " " + std::to_string(nTwice) + " held by two ranks (on a processor"
+                       " face), first ids:" + twice + ";";
+    return out;
 }
 
 
@@ -203,10 +212,10 @@ particleSet readPositionsFile
     const label nKept = returnReduce(s.x.size(), sumOp<label>());
     if (nKept != nAll)
     {
+        const std::string which = unplacedIds(nAll, s.id);
         FatalIOErrorInFunction(pd)
             << nKept << " of the " << nAll << " particles of " << f << " were found"
-            << " in the ranks' cells (a particle outside the mesh, or on a processor"
-            << " face found by two ranks)" << nl << exit(FatalIOError);
+            << " in the ranks' cells:" << which.c_str() << nl << exit(FatalIOError);
     }
     return s;
 }
@@ -358,93 +367,10 @@ void keepLocal(particleSet& s, const particleLocator& locator)
     const label nKept = returnReduce(k, sumOp<label>());
     if (nKept != nAll)
     {
+        const std::string which = unplacedIds(nAll, s.id);
         FatalErrorInFunction
-            << nKept << " of " << nAll << " particles were found in the ranks' cells"
-            << " (a particle outside the mesh, or on a processor face found by two ranks)"
-            << nl << exit(FatalError);
-    }
-}
-
-// The ranks together read the number of particles the marker counts (when there is one)
-void requireAllRead(const fvMesh& mesh, const word& cloudName, label nLocal, label nWritten)
-{
-    labelList perRank(Pstream::nProcs(), 0);
-    perRank[Pstream::myProcNo()] = nLocal;
-    Pstream::gatherList(perRank);
-    Pstream::scatterList(perRank);
-    const label nRead = sum(perRank);
-    if (nWritten >= 0 && nRead != nWritten)
-    {
-        FatalErrorInFunction
-            << "restart at t = " << mesh.time().timeName() << ": the cloud " << cloudName
-            << " was written with " << nWritten << " particles but " << nRead
-            << " were read (per rank: " << perRank << ")" << nl
-            << "    " << mesh.time().timeName()/cloud::prefix/cloudName
-            << " is missing or incomplete on a rank: restore it, or restart from an"
-            << " earlier time; the particles are not re-created from constant/" << nl
-            << exit(FatalError);
-    }
-}
-
-
-// A start time later than the case's first time is a restart: its particles come from the
-// cloud written there, never silently re-created from constant/
-void refuseFreshStartAfterFirstTime(const fvMesh& mesh, const word& cloudName)
-{
-    const instantList times = mesh.time().times();
-    const bool later = times.size() && mesh.time().value() > times.first().value();
-    if (returnReduce(later, orOp<bool>()))
-    {
-        FatalErrorInFunction
-            << "restart at t = " << mesh.time().timeName() << " has no cloud: "
-            << mesh.time().timeName()/cloud::prefix/cloudName << " is missing on every rank"
-            << nl << "    The particles are not re-created from constant/ at a later time:"
-            << " restore the cloud, restart from a time that has one, or start afresh"
-            << " from t = " << times.first().name() << nl << exit(FatalError);
-    }
-}
-
-
-// A cloud at a restart time without the marker written last: its write did not finish
-// (a run killed while writing), and some of its files may be missing or cut short
-void refuseUnfinishedWrite(const fvMesh& mesh, const word& cloudName)
-{
-    const instantList times = mesh.time().times();
-    label k = times.size() - 1;
-    while (k > 0 && times[k].value() >= mesh.time().value()) --k;
-    const bool later = times.size() && mesh.time().value() > times.first().value();
-    if (returnReduce(later, orOp<bool>()))
-    {
-        FatalErrorInFunction
-            << "restart at t = " << mesh.time().timeName() << ": the cloud "
-            << mesh.time().timeName()/cloud::prefix/cloudName << " has no "
-            << mesh.time().timeName()/"uniform"/cloudName << ", which is written last:"
-            << " its write did not finish (the run was killed while writing?)" << nl
-            << "    Restart from the time before (" << times[k].name()
-            << ": startFrom startTime; startTime " << times[k].name() << ";) or remove "
-            << mesh.time().timeName() << nl << exit(FatalError);
-    }
-}
-
-
-// Particles created from constant/ at the start time: a fluid fraction or drag source found
-// there (left by another run, or copied with the fields) would be read as restart state of
-// particles that do not exist
-void refuseCouplingFields(const fvMesh& mesh)
-{
-    for (const word name : {"alpha", "dragSource"})
-    {
-        IOobject io(name, mesh.time().timeName(), mesh, IOobject::MUST_READ);
-        const std::string f = mesh.time().timeName() + "/" + name;
-        if (returnReduce(io.typeHeaderOk<volScalarField>(false), orOp<bool>()))
-        {
-            FatalErrorInFunction
-                << f.c_str() << " is present, but there is no cloud at t = "
-                << mesh.time().timeName() << ": the particles are created from"
-                << " constant/thermalDEMProperties, and " << name << " is computed from them"
-                << nl << "    Remove " << f.c_str() << " (a leftover of another run?)" << nl
-                << exit(FatalError);
-        }
+            << nKept << " of " << nAll << " particles were found in the ranks' cells:"
+            << which.c_str() << nl << exit(FatalError);
     }
 }
 
@@ -487,14 +413,14 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
     const label nWritten = cloudIO::writtenParticles(mesh, cloudName);
     if (returnReduce(written, orOp<bool>()) || nWritten >= 0)
     {
-        if (nWritten < 0) refuseUnfinishedWrite(mesh, cloudName);
+        if (nWritten < 0) restartChecks::refuseUnfinishedWrite(mesh, cloudName);
         s = readCloud(mesh, cloudName, cloudDir, nWritten >= 0, restart);
-        requireAllRead(mesh, cloudName, s.x.size(), nWritten);
+        restartChecks::requireAllRead(mesh, cloudName, s.x.size(), nWritten);
     }
     else
     {
-        refuseFreshStartAfterFirstTime(mesh, cloudName);
-        refuseCouplingFields(mesh);
+        restartChecks::refuseFreshStartAfterFirstTime(mesh, cloudName);
+        restartChecks::refuseCouplingFields(mesh);
         const scalar d = positive(pd, r, "d", "[m]"), T = positive(pd, r, "T", "[K]");
         requireSmallerThanMesh(mesh, pd, d);
         if (pd.found("fill"))

@@ -13,6 +13,10 @@ Description
       particles { positionsFile <file>; }: constant/<file>, a vectorField
           (DPMFoam's format)
 
+    A later start time without a cloud, a cloud missing or cut short on a
+    rank, and a fresh start with coupling fields present stop the run
+    (restartChecks.H): the particles are never silently re-created.
+
     In a decomposed run each rank keeps the particles its own cells hold:
     a restart reads its processor directory, a positions file is streamed
     (no rank holds all of it), and a fill tests its candidates in chunks on

@@ -1,0 +1,66 @@
+/*---------------------------------------------------------------------------*\
+Namespace
+    Foam::restartChecks
+
+Description
+    Where the particles of a run come from, decided alike on every rank (each
+    check reduces its condition), before anything is read from the cloud:
+
+      a cloud at the start time whose marker <time>/uniform/<cloudName>
+          (written last, nParticles of all ranks) is missing at a time
+          later than the case's first: its write did not finish
+      the ranks together read fewer or more particles than the marker
+          counts: a cloud missing or cut short on a rank
+      no cloud at a time later than the case's first: the particles are
+          never silently re-created from constant/
+      a fresh start with <time>/alpha or dragSource present: restart state
+          of particles that do not exist
+      a restart list (U, omega, d, T, id, f, torque, Q, position) whose
+          length is not the number of positions
+
+    Each stops with a FatalError naming the time, the files and what to do.
+\*---------------------------------------------------------------------------*/
+#ifndef restartChecks_H
+#define restartChecks_H
+
+#include "fvMesh.H"
+
+namespace Foam
+{
+namespace restartChecks
+{
+
+// Every list of a restart holds one entry per particle of the positions: a list of another
+// length (a truncated or mixed-up write) is refused, naming the file and both lengths
+template<class List>
+inline void requireLength
+(
+    const List& l, const word& name, label n, const fileName& cloudDir
+)
+{
+    if (l.size() != n)
+    {
+        FatalErrorInFunction
+            << "restart from " << cloudDir << ": " << name << " holds " << l.size()
+            << " entries but the positions hold " << n << " particles" << nl
+            << "    (" << (cloudDir/name) << " truncated, or written by another run?)"
+            << nl << exit(FatalError);
+    }
+}
+
+//- The ranks together read nWritten particles (nLocal here; nWritten < 0: no marker)
+void requireAllRead(const fvMesh& mesh, const word& cloudName, label nLocal, label nWritten);
+
+//- No cloud anywhere at the start time: only at the case's first time
+void refuseFreshStartAfterFirstTime(const fvMesh& mesh, const word& cloudName);
+
+//- A cloud without its marker: only at the case's first time
+void refuseUnfinishedWrite(const fvMesh& mesh, const word& cloudName);
+
+//- A fresh start: no alpha or dragSource at the start time
+void refuseCouplingFields(const fvMesh& mesh);
+
+} // namespace restartChecks
+} // namespace Foam
+
+#endif
