@@ -35,6 +35,9 @@ prep "$work/restarted"
     && sed -i 's/^endTime .*/endTime         0.1;/' system/controlDict \
     && solve log.second)
 grep "thermalDEM: restor\|thermalDEM: restart" "$work/restarted/log.second" || true
+if grep -q "does not continue bit for bit" "$work/restarted/log.second"; then
+    echo "FAIL: the restart from 17 digits warns that it is not exact"; exit 1
+fi
 dirs=.; [ "$mode" = parallel ] && dirs="processor0 processor1"
 status=0; n=0
 for d in $dirs; do

@@ -2,7 +2,8 @@
 # A stop signal writes the state and stops: the heatingBed case, set to run 10 s, gets SIGTERM
 # (a batch system's time limit) or SIGINT (Ctrl-C) once it has passed 0.005 s. Checks: the run
 # exits 0 with the stop message, the last time it reached is written (fields, the cloud and its
-# marker), and a continuation restarts from it with every particle.
+# marker), and a continuation restarts from it with every particle (and warns that, from 12
+# digits, it is not bit for bit).
 #   stopSignal.sh <TERM|INT> <workdir>
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -42,4 +43,7 @@ PY
 thermalDEMFoam > log.continue 2>&1 || { tail -20 log.continue; echo "FAIL: the continuation stopped"; exit 1; }
 grep -q "restarting 294 particles from .*/$last/lagrangian" log.continue \
     || { echo "FAIL: the continuation did not restart the 294 particles at $last"; exit 1; }
+# heatingBed writes 12 digits: the continuation says it is not bit for bit
+grep -q "does not continue bit for bit" log.continue \
+    || { echo "FAIL: no warning that a restart from writePrecision 12 is not exact"; exit 1; }
 echo "PASS: SIG$sig wrote t = $last and the run continued from it"

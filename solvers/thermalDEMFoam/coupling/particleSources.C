@@ -416,6 +416,7 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
         if (nWritten < 0) restartChecks::refuseUnfinishedWrite(mesh, cloudName);
         s = readCloud(mesh, cloudName, cloudDir, nWritten >= 0, restart);
         restartChecks::requireAllRead(mesh, cloudName, s.x.size(), nWritten);
+        restartChecks::warnInexactRestart(mesh);
     }
     else
     {

@@ -94,3 +94,19 @@ void Foam::restartChecks::refuseCouplingFields(const fvMesh& mesh)
         }
     }
 }
+
+
+void Foam::restartChecks::warnInexactRestart(const fvMesh& mesh)
+{
+    const Time& time = mesh.time();
+    const unsigned digits = IOstream::defaultPrecision();
+    if (time.writeFormat() == IOstream::ASCII && digits < 17)
+    {
+        WarningInFunction
+            << "restart at t = " << time.timeName() << " from ASCII output at writePrecision "
+            << label(digits) << ": the state read is rounded, so the run does not continue"
+            << " bit for bit" << nl
+            << "    For exact restarts write with writePrecision 17 or writeFormat binary"
+            << " (system/controlDict)" << endl;
+    }
+}

@@ -19,6 +19,8 @@ Description
           length is not the number of positions
 
     Each stops with a FatalError naming the time, the files and what to do.
+    A restart from ASCII output with writePrecision below 17 is warned about:
+    it continues from rounded values, not bit for bit.
 \*---------------------------------------------------------------------------*/
 #ifndef restartChecks_H
 #define restartChecks_H
@@ -56,6 +58,10 @@ void refuseFreshStartAfterFirstTime(const fvMesh& mesh, const word& cloudName);
 
 //- A cloud without its marker: only at the case's first time
 void refuseUnfinishedWrite(const fvMesh& mesh, const word& cloudName);
+
+//- A restart from ASCII output written with fewer than 17 digits (the controlDict's
+//  writePrecision) continues from rounded values: a warning that it is not bit for bit
+void warnInexactRestart(const fvMesh& mesh);
 
 //- A fresh start: no alpha or dragSource at the start time
 void refuseCouplingFields(const fvMesh& mesh);
