@@ -42,8 +42,28 @@ thermalDEM_add_case_test(cloudFunctionObjects.parallel PROCS 2
 foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedModelCoeffs
         unknownParticleVoidFraction badRestitution demStepAboveLimit cfdStepNotMultiple
         bothDEMStepKeywords subStepsAboveLimit couplingStepAboveLimit
-        particleOutsideMesh missingWallEntry porosityBelowFloor)
+        particleOutsideMesh missingWallEntry porosityBelowFloor
+        # values the set-up divides by or the laws refuse
+        particleDiameterZero materialDensityZero materialCpZero dragChiNegative revRadiusZero
+        fluidCpZero fluidNuNegative fluidRhoNegative fluidKappaZero fluidKappaNegative
+        # strict dictionaries: an unknown keyword names the nearest valid one
+        misspeltOptionalKeyword misspeltConduction misspeltAlphaMin misspeltMaterialKeyword
+        misspeltParticlesKeyword misspeltFillKeyword misspeltWallKeyword
+        # once silently accepted
+        emptyProperties headerlessProperties wallEntryNoPatch fillNumberNegative emptyPositions
+        particleTemperatureZero wallTemperatureNegative inletTemperatureNegative alphaAtStart
+        initialOverlap fillTooDense diameterInMillimetres
+        # restarts: every list as long as the positions, nothing re-created from constant/
+        restartTEmpty restartTShort restartIdShort restartOmegaShort restartQShort
+        restartWithoutCloud restartWithoutCloudOrMarker restartWithoutExactPositions
+        restartWithoutContactHistory restartUnfinishedWrite)
     thermalDEM_add_case_test(badInput.${variant}
+        COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
+endforeach()
+# ... on 2 ranks: one processor's cloud missing stops every rank (no hang); a particle
+# outside the mesh named by its id
+foreach(variant restartOneRankCloudMissing particleOutsideMeshParallel)
+    thermalDEM_add_case_test(badInput.${variant} PROCS 2
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
 endforeach()
 
@@ -64,6 +84,11 @@ thermalDEM_add_case_test(restart.parallel PROCS 2
 # ... and with one rank holding no particle (no positions file of its own)
 thermalDEM_add_case_test(restart.emptyRank PROCS 2
     COMMAND ${cases}/restartEmptyRank.sh ${work}/restart.emptyRank)
+
+# SIGTERM and SIGINT write the state reached and stop; the run continues from it
+foreach(sig TERM INT)
+    thermalDEM_add_case_test(stopSignal.${sig} COMMAND ${cases}/stopSignal.sh ${sig} ${work}/stopSignal.${sig})
+endforeach()
 
 # verification tutorials, run in a scratch copy
 foreach(tutorial singleParticleHeating packedBedSchumann contactConduction)

@@ -1,19 +1,38 @@
 #include "particleSources.H"
 #include "vectorConversion.H"
+#include "propertiesKeywords.H"
+#include "restartChecks.H"
 
 #include "IFstream.H"
+#include "mathematicalConstants.H"
 #include "labelIOField.H"
 #include "passiveParticleCloud.H"
 #include "scalarIOField.H"
 #include "vectorIOField.H"
+#include "volFields.H"
 
 #include <array>
+#include <cmath>
 #include <map>
 
 namespace
 {
 
 using namespace Foam;
+
+// A value of particles {} that the particles divide by or take as a temperature: finite, > 0
+scalar positive(const dictionary& pd, keywordReader& r, const word& key, const char* unit)
+{
+    const scalar v = r.get<scalar>(key);
+    if (!(std::isfinite(v) && v > 0))
+    {
+        FatalIOErrorInFunction(pd)
+            << "particles " << key << " " << v << " is not valid; expected a finite value > 0 "
+            << unit << nl << exit(FatalIOError);
+    }
+    return v;
+}
+
 
 // The initial state of the particles, one entry each
 struct particleSet
@@ -34,11 +53,13 @@ struct particleSet
 
 
 // The cloud written at the start time, with the restart state when written by this solver
+// (ours: the marker is there, so the exact state must be too)
 particleSet readCloud
 (
     const fvMesh& mesh,
     const word& cloudName,
     const fileName& cloudDir,
+    bool ours,
     autoPtr<cloudIO::restartState>& restart
 )
 {
@@ -61,22 +82,87 @@ particleSet readCloud
     s.T = scalarIOField(read("T"));
     s.id = labelIOField(read("id"));
     // exact state beyond OpenFOAM's barycentric positions, when written by us
+    if (ours && s.x.size() && !isFile(cloudDir/"position"))
+    {
+        FatalErrorInFunction
+            << "restart from " << cloudDir << ": position (the exact centres) is missing,"
+            << " but this solver wrote the cloud with its restart state" << nl
+            << "    Without it the restart is not exact: restore it, or restart from an"
+            << " earlier time" << nl << exit(FatalError);
+    }
     if (isFile(cloudDir/"position"))
     {
         s.x = vectorIOField(read("position"));
+        restartChecks::requireLength(s.x, "position", c.size(), cloudDir);
         restart = cloudIO::readRestartState(c, cloudDir, cloudName);
     }
-    if (s.x.size() != s.d.size() || s.x.size() != s.v.size())
+    const label n = s.x.size();
+    restartChecks::requireLength(s.v, "U", n, cloudDir);
+    restartChecks::requireLength(s.omega, "omega", n, cloudDir);
+    restartChecks::requireLength(s.d, "d", n, cloudDir);
+    restartChecks::requireLength(s.T, "T", n, cloudDir);
+    restartChecks::requireLength(s.id, "id", n, cloudDir);
+    if (restart.valid())
     {
-        FatalErrorInFunction
-            << "restart from " << cloudDir << ": the cloud's positions hold "
-            << s.x.size() << " particles but d holds " << s.d.size() << " and U "
-            << s.v.size() << nl
-            << "    (a cloud written without OpenFOAM's 'coordinates' file, or a"
-            << " truncated write?)" << nl << exit(FatalError);
+        restartChecks::requireLength(restart->f, "f", n, cloudDir);
+        restartChecks::requireLength(restart->torque, "torque", n, cloudDir);
+        restartChecks::requireLength(restart->Q, "Q", n, cloudDir);
     }
     Info<< "thermalDEM: restarting " << s.x.size() << " particles from " << cloudDir << nl;
     return s;
+}
+
+
+// A particle larger than the whole mesh cannot be in it: d given in mm for m, most often
+// (against the largest extent, so that a slab one particle thick is not refused)
+void requireSmallerThanMesh(const fvMesh& mesh, const dictionary& pd, scalar d)
+{
+    const scalar largest = cmptMax(mesh.bounds().span());
+    if (d > largest)
+    {
+        FatalIOErrorInFunction(pd)
+            << "particles d " << d << " [m] is larger than the mesh, whose largest extent"
+            << " is " << largest << " m (bounds " << mesh.bounds() << ")" << nl
+            << "    d is in metres: d 0.0015 for 1.5 mm" << nl << exit(FatalIOError);
+    }
+}
+
+
+// A positions file with no particle is refused (a run without particles has no
+// thermalDEMProperties)
+void noParticles(const dictionary& pd, const word& file, label n)
+{
+    if (n == 0)
+    {
+        FatalIOErrorInFunction(pd)
+            << "positionsFile " << file << ": constant/" << file << " holds no particle" << nl
+            << "    Give it the particles' centres, or remove constant/thermalDEMProperties"
+            << " to solve the fluid alone" << nl << exit(FatalIOError);
+    }
+}
+
+
+// Which of the ids 0..nAll-1 no rank holds, and which two ranks hold (the ids kept here
+// given); collective. The first few of each, for the error message.
+std::string unplacedIds(label nAll, const UList<label>& kept)
+{
+    labelList count(nAll, 0);
+    for (const label i : kept) ++count[i];
+    Pstream::listCombineGather(count, plusEqOp<label>());
+    Pstream::listCombineScatter(count);
+    std::string none, twice;
+    label nNone = 0, nTwice = 0;
+    forAll(count, i)
+    {
+        if (count[i] == 0 && nNone++ < 5) none += " " + std::to_string(i);
+        if (count[i] > 1 && nTwice++ < 5) twice += " " + std::to_string(i);
+    }
+    std::string out;
+    if (nNone) out += " " + std::to_string(nNone) + " in no rank's cells (outside the mesh?), "
+                      "first ids:" + none + ";";
+    if (nTwice) out += " " + std::to_string(nTwice) + " held by two ranks (on a processor"
+                       " face), first ids:" + twice + ";";
+    return out;
 }
 
 
@@ -96,6 +182,7 @@ particleSet readPositionsFile
     if (!Pstream::parRun())
     {
         s.x = vectorIOField(IOobject(file, mesh.time().constant(), mesh, IOobject::MUST_READ));
+        noParticles(pd, file, s.x.size());
         s.id = identity(s.x.size());
         return s;
     }
@@ -109,6 +196,7 @@ particleSet readPositionsFile
     IOobject hdr(file, mesh.time().constant(), mesh);
     hdr.readHeader(is);
     const label nAll = readLabel(is);
+    noParticles(pd, file, nAll);
     is.readBegin("positionsFile");
     DynamicList<point> kept;
     DynamicList<label> ids;
@@ -124,12 +212,35 @@ particleSet readPositionsFile
     const label nKept = returnReduce(s.x.size(), sumOp<label>());
     if (nKept != nAll)
     {
+        const std::string which = unplacedIds(nAll, s.id);
         FatalIOErrorInFunction(pd)
             << nKept << " of the " << nAll << " particles of " << f << " were found"
-            << " in the ranks' cells (a particle outside the mesh, or on a processor"
-            << " face found by two ranks)" << nl << exit(FatalIOError);
+            << " in the ranks' cells:" << which.c_str() << nl << exit(FatalIOError);
     }
     return s;
+}
+
+
+// Random sequential addition of equal spheres saturates at a solid fraction of 0.3841 in
+// unbounded space (Torquato, Uche & Stillinger 2006), less in a box with walls: a fill
+// above it can never be placed, and would only be found so after 1000 tries a particle
+// (minutes for a million). Refused at once, against the whole box min..max.
+void requireFillable(const dictionary& fd, label n, scalar r)
+{
+    const scalar saturation = 0.3841;
+    const vector span = fd.get<vector>("max") - fd.get<vector>("min");
+    const scalar box = cmptProduct(span);
+    const scalar solid = n*4.0/3.0*constant::mathematical::pi*pow3(r);
+    if (!(box > 0) || solid > saturation*box)
+    {
+        FatalIOErrorInFunction(fd)
+            << "fill number " << n << " of d " << 2*r << " in the box min "
+            << fd.get<vector>("min") << " max " << fd.get<vector>("max")
+            << " is a solid fraction of " << (box > 0 ? solid/box : GREAT)
+            << ": random filling cannot exceed " << saturation << " (its saturation)" << nl
+            << "    Use a larger box (or fewer particles) and let the particles settle" << nl
+            << exit(FatalIOError);
+    }
 }
 
 
@@ -138,10 +249,20 @@ particleSet readPositionsFile
 // generator, not the library's distributions, so every machine gets the same bed).
 vectorField fillRegion(const dictionary& fd, scalar r, const particleLocator& locator)
 {
-    const vector lo = fd.get<vector>("min") + vector::uniform(r);
-    const vector hi = fd.get<vector>("max") - vector::uniform(r);
-    const label n = fd.get<label>("number");
-    std::uint64_t state = fd.getOrDefault<label>("seed", 1);
+    keywordReader kr(fd, propertiesKeywords::fill());
+    const vector lo = kr.get<vector>("min") + vector::uniform(r);
+    const vector hi = kr.get<vector>("max") - vector::uniform(r);
+    const label n = kr.get<label>("number");
+    const label seed = kr.get<label>("seed");
+    Info<< "thermalDEM: particles.fill: " << kr.str().c_str() << nl;
+    requireFillable(fd, n, r);
+    if (n < 1)
+    {
+        FatalIOErrorInFunction(fd)
+            << "fill number " << n << " is not valid; expected a whole number >= 1" << nl
+            << exit(FatalIOError);
+    }
+    std::uint64_t state = seed;
     auto uniform = [&state]()
     {
         state = state*6364136223846793005ULL + 1442695040888963407ULL;     // Knuth's MMIX LCG
@@ -246,10 +367,10 @@ void keepLocal(particleSet& s, const particleLocator& locator)
     const label nKept = returnReduce(k, sumOp<label>());
     if (nKept != nAll)
     {
+        const std::string which = unplacedIds(nAll, s.id);
         FatalErrorInFunction
-            << nKept << " of " << nAll << " particles were found in the ranks' cells"
-            << " (a particle outside the mesh, or on a processor face found by two ranks)"
-            << nl << exit(FatalError);
+            << nKept << " of " << nAll << " particles were found in the ranks' cells:"
+            << which.c_str() << nl << exit(FatalError);
     }
 }
 
@@ -266,7 +387,8 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
 )
 {
     const dictionary& pd = dict.subDict("particles");
-    const word matName = pd.get<word>("material");
+    keywordReader r(pd, propertiesKeywords::particles());
+    const word matName = r.get<word>("material");
     const int material = sys.materials().index(matName);
     if (material < 0)
     {
@@ -286,23 +408,38 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
     const bool written =
         isFile(cloudDir/"positions") || isFile(cloudDir/"coordinates")
      || isFile(cloudDir/"position");
-    if (returnReduce(written, orOp<bool>()))
+    // The marker written last counts the particles of all ranks: a cloud missing on one rank
+    // (deleted, or a write cut short) is not taken for an empty rank.
+    const label nWritten = cloudIO::writtenParticles(mesh, cloudName);
+    if (returnReduce(written, orOp<bool>()) || nWritten >= 0)
     {
-        s = readCloud(mesh, cloudName, cloudDir, restart);
-    }
-    else if (pd.found("fill"))
-    {
-        s.x = fillRegion(pd.subDict("fill"), 0.5*pd.get<scalar>("d"), locator);
-        s.id = identity(s.x.size());
-        s.uniform(pd.get<scalar>("d"), pd.get<scalar>("T"));
-        keepLocal(s, locator);
+        if (nWritten < 0) restartChecks::refuseUnfinishedWrite(mesh, cloudName);
+        s = readCloud(mesh, cloudName, cloudDir, nWritten >= 0, restart);
+        restartChecks::requireAllRead(mesh, cloudName, s.x.size(), nWritten);
+        restartChecks::warnInexactRestart(mesh);
     }
     else
     {
-        s = readPositionsFile(mesh, pd, locator);
-        s.uniform(pd.get<scalar>("d"), pd.get<scalar>("T"));
+        restartChecks::refuseFreshStartAfterFirstTime(mesh, cloudName);
+        restartChecks::refuseCouplingFields(mesh);
+        const scalar d = positive(pd, r, "d", "[m]"), T = positive(pd, r, "T", "[K]");
+        requireSmallerThanMesh(mesh, pd, d);
+        if (pd.found("fill"))
+        {
+            s.x = fillRegion(pd.subDict("fill"), 0.5*d, locator);
+            s.id = identity(s.x.size());
+            s.uniform(d, T);
+            keepLocal(s, locator);
+        }
+        else
+        {
+            s = readPositionsFile(mesh, pd, locator);
+            s.uniform(d, T);
+            r.add("positionsFile", pd.get<word>("positionsFile"), true);
+        }
     }
 
+    Info<< "thermalDEM: particles: " << r.str().c_str() << nl;
     for (label i = 0; i < s.x.size(); ++i)
     {
         thermalDEM::ParticleInit pi;
