@@ -179,7 +179,8 @@ def main():
     marker = {"flagship": ("*", "k"), "E/none": ("o", "tab:red"),
               "E/ZhouYuZulli": ("s", "tab:blue"), "E/Morris": ("^", "tab:green"),
               "coupling N": ("D", "tab:purple"), "void fraction": ("P", "tab:orange"),
-              "mesh": ("X", "tab:brown"), "combined": ("h", "tab:olive")}
+              "mesh": ("X", "tab:brown"), "combined": ("h", "tab:olive"),
+              "CFD step": ("D", "tab:purple"), "E (softer)": ("s", "tab:blue")}
     fig, axs = plt.subplots(1, 3, figsize=(20, 8))
     for ax, key, title in [(axs[0], "err_outlet", "outlet T: RMS of theta over 0-%g s" % end),
                            (axs[1], "err_t50", "outlet T: |t50 - t50_ref| [s], theta = 0.5"),
