@@ -111,9 +111,9 @@ def main():
     check(dz < 1e-6, 'particles stay on the mid-plane within 1e-6 m (held by the frontAndBack '
           'planes)')
 
-    # The residual against the largest heat that has come in so far: bed.dat's relResidual
-    # divides by the current E_in, which falls back towards 0 in the cooling period (the heat
-    # that came in goes out again: 0.68 J left of 17540 J at 30 s)
+    # The residual against the largest heat that has come in so far (the current E_in falls
+    # back towards 0 in the cooling period: the heat that came in goes out again, 0.68 J left
+    # of 17540 J at 30 s); bed.dat's relResidual uses a running largest scale too
     res, Ein = bed['residual'], bed['E_in']
     scale, top = [], 0.0
     for e, q in zip(Ein, bed['E_particles']):

@@ -87,8 +87,8 @@ void Foam::bedReport::write
     const scalar dFluid = Ef - fluid0_;
     const scalar dParticles = s.storedHeat - particles0_;
     const scalar residual = (energyIn_ + wall) - (dFluid + dParticles);
-    const scalar scale = max(mag(dFluid) + mag(dParticles), mag(energyIn_) + mag(wall));
-    relativeResidual = scale > VSMALL ? residual/scale : 0;
+    scale_ = max(scale_, max(mag(dFluid) + mag(dParticles), mag(energyIn_) + mag(wall)));
+    relativeResidual = scale_ > VSMALL ? residual/scale_ : 0;
 
     if (os_.valid())
     {

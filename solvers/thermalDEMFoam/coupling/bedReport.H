@@ -34,6 +34,7 @@ class bedReport
     scalar wallConvection_ = 0;  // |fluid-wall heat| through wall patches, cumulative [J]
     scalar fluid0_ = 0, particles0_ = 0, wallHeat0_ = 0;
     scalar lastConv_ = 0, lastWall_ = 0;   // cumulative heats at the last row [J]
+    scalar scale_ = 0;           // largest energy moved so far, the residual's scale [J]
     bool started_ = false;
 
     scalar fluidEnergy(const volScalarField& alpha, const volScalarField& T) const;
@@ -58,7 +59,8 @@ public:
     //  time of the phases that compute them, and advice where one carries under 1 %
     void printBudget(const thermalDEMCloud& cloud, Ostream& os);
 
-    //- Relative energy residual of the last row
+    //- Relative energy residual of the last row: residual over the largest energy moved
+    //  so far (a run that heats then cools has a net heat in near zero at its end)
     scalar relativeResidual = 0;
 };
 
