@@ -37,8 +37,6 @@ if(DEFINED ENV{FOAM_USER_APPBIN} AND NOT "$ENV{FOAM_USER_APPBIN}" STREQUAL "")
 else()
     set(THERMALDEM_APPBIN "${CMAKE_INSTALL_BINDIR}" CACHE PATH "Where the solver and tools go")
 endif()
-install(PROGRAMS "${PROJECT_SOURCE_DIR}/bin/reconstructContactHistory"
-    DESTINATION "${THERMALDEM_APPBIN}" COMPONENT applications)
 if(TARGET thermalDEMFoam)
     install(TARGETS thermalDEMFoam RUNTIME DESTINATION "${THERMALDEM_APPBIN}"
         COMPONENT applications)

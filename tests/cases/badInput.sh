@@ -243,11 +243,11 @@ restartWithoutExactPositions)
     prerun; rm $cloud/position
     expect=("position (the exact centres) is missing" "$cloud") ;;
 restartWithoutContactHistory)
-    prerun; rm $cloud/contactHistory
-    expect=("contactHistory is missing" "$cloud") ;;
+    prerun; rm $cloud/contactShear
+    expect=("contactShear" "$cloud") ;;
 restartUnfinishedWrite)
     # killed while writing: the cloud's marker (written last) and its last files missing
-    prerun; rm 0.002/uniform/thermalDEMCloud $cloud/contactHistory
+    prerun; rm 0.002/uniform/thermalDEMCloud $cloud/contact*
     expect=("has no \"0.002/uniform/thermalDEMCloud\", which is written last" "did not finish" "Restart from the time before (0") ;;
 restartOneRankCloudMissing)
     # 2 ranks, processor0's cloud deleted: every rank must stop (no hang, no particle lost)

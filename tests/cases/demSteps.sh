@@ -135,7 +135,7 @@ last=$(cd "$work/chosen/${dirs%% *}" && ls -d [0-9]* | sort -g | tail -1)
 [ "$last" != 0 ] || { echo "FAIL: nothing written"; exit 1; }
 status=0; n=0
 for d in $dirs; do
-for f in U p T alpha dragSource lagrangian/thermalDEMCloud/{positions,U,omega,T,f,torque,Q,contactHistory}; do
+for f in U p T alpha dragSource lagrangian/thermalDEMCloud/{positions,U,omega,T,f,torque,Q,contactKind,contactOther,contactTri,contactShear,contactRoll,contactVn0}; do
     a="$work/chosen/$d/$last/$f"; b="$work/byHand/$d/$last/$f"
     [ -f "$a" ] || continue
     [ -f "$b" ] || { echo "FAIL: $d/$last/$f missing in the hand run"; status=1; continue; }

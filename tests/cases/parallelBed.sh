@@ -10,7 +10,7 @@
 #       temperatures within 1e-9 of their rise (the 1e-9; only the order of force and
 #       heat sums differs between the runs); heat conserved in the decomposed run (particles
 #       store what the plate gave, bed.dat residual below 1e-9 relative); the contact
-#       histories gathered by reconstructContactHistory are the serial run's: the same
+#       histories reconstructPar gathered are the serial run's: the same
 #       contacts, their states within 1e-9 of the largest (the 1e-9; measured 7e-11:
 #       a spring sums 1000 steps of tangential displacement).
 #   parallelBed.sh heating <workdir>        heatingBed (hot water through 294 settling spheres,
@@ -43,8 +43,7 @@ runPar() {  # runPar <case> <nRanks> [decomposePar args]
     local over=""; [ "$n" -gt 2 ] && over="--oversubscribe"
     (cd "$dir" && decomposePar "$@" > log.decomposePar 2>&1 \
         && mpirun $over -np "$n" thermalDEMFoam -parallel > log.thermalDEMFoam 2>&1 \
-        && reconstructPar -latestTime > log.reconstructPar 2>&1 \
-        && reconstructContactHistory -latestTime >> log.reconstructPar 2>&1) \
+        && reconstructPar -latestTime > log.reconstructPar 2>&1) \
         || { tail -30 "$dir"/log.*; exit 1; }
 }
 case $mode in

@@ -6,7 +6,8 @@
 #   restart.sh <workdir> [parallel]
 # parallel: the same decomposed on 2 ranks (split in x; particles cross the processor patch
 # as they settle), the restart read from the processor directories; every processor's files
-# compared.
+# compared. Then the 0.05 s state gathered by reconstructPar restarts serially with all of
+# its contact histories.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 work=$1
@@ -41,7 +42,7 @@ fi
 dirs=.; [ "$mode" = parallel ] && dirs="processor0 processor1"
 status=0; n=0
 for d in $dirs; do
-for f in U p T alpha dragSource lagrangian/thermalDEMCloud/{position,U,omega,T,f,torque,Q,contactHistory}; do
+for f in U p T alpha dragSource lagrangian/thermalDEMCloud/{position,U,omega,T,f,torque,Q,contactKind,contactOther,contactTri,contactShear,contactRoll,contactVn0}; do
     a="$work/straight/$d/0.1/$f"; b="$work/restarted/$d/0.1/$f"
     [ -f "$a" ] || { echo "FAIL: $a was not written"; status=1; continue; }
     if cmp -s <(sed 1,/^}/d "$a") <(sed 1,/^}/d "$b"); then n=$((n+1)); else
@@ -57,10 +58,24 @@ if [ "$mode" = parallel ]; then
 fi
 touching=0
 for d in $dirs; do
-    h="$work/straight/$d/0.05/lagrangian/thermalDEMCloud/contactHistory"
-    [ -f "$h" ] && touching=$((touching + $(awk '/^records/ {print $2}' "$h")))
+    h="$work/straight/$d/0.05/lagrangian/thermalDEMCloud/contactKind"
+    [ -f "$h" ] && touching=$((touching + $(python3 -c "import sys, foamio
+print(sum(len(l) for l in foamio.read_list_of_lists(sys.argv[1])))" "$h")))
 done
 echo "$n files identical; $touching touching contacts carried over the restart"
 [ "${touching:-0}" -gt 0 ] || { echo "FAIL: no contact history to carry (test is vacuous)"; status=1; }
+if [ "$mode" = parallel ]; then
+    # reconstructPar carries the contact histories: a serial restart from the gathered 0.05 s
+    # restores every one of them
+    g="$work/gathered"
+    cp -r "$work/straight" "$g"
+    (cd "$g" && reconstructPar -time 0.05 > log.reconstructPar 2>&1 && rm -rf processor* 0.1 \
+        && sed -i 's/^endTime .*/endTime         0.051;/' system/controlDict \
+        && thermalDEMFoam > log.serial 2>&1) || { tail -20 "$g"/log.*; status=1; }
+    line=$(grep "thermalDEM: restored forces" "$g/log.serial" || true)
+    echo "serial restart from the reconstructed state: ${line:-no restore line}"
+    [[ "$line" == *" $touching of $touching contact histories"* ]] \
+        || { echo "FAIL: expected all $touching contact histories restored"; status=1; }
+fi
 [ $status = 0 ] && echo "PASS: restarted run equals the uninterrupted run bit for bit"
 exit $status

@@ -156,3 +156,60 @@ def read_bed(case, start='0'):
             elif line.strip() and not line.startswith('#'):
                 rows.append([float(x) for x in line.split()])
     return {n: [r[k] for r in rows] for k, n in enumerate(names)}
+
+
+def read_list_of_lists(path):
+    """A list-of-lists field (labelFieldIOField, vectorFieldIOField, ...; ASCII), such as a
+    particle's contact-history entries: a list per element, of floats or of float tuples."""
+    with open(path, 'rb') as f:
+        data = f.read()
+    fmt, cls, arch, end = _header(data)
+    if 'Compact' in cls:        # offsets, then all entries (thermalDEMFoam's own, any format)
+        if fmt == 'binary':
+            start = _binary_list(data, end, 'label', arch)
+            m = re.compile(rb'(\d+)\s*\(').search(data, end)
+            bits = dict(re.findall(r'(label|scalar)=(\d+)', arch))
+            after = m.end() + len(start) * int(bits.get('label', '32')) // 8 + 1
+            entries = _binary_list(data, after, _kind(cls), arch)
+        else:
+            text = data.decode('latin-1')[end:]
+            n, items = _list_body(text)
+            start = [float(x) for x in items]
+            rest = text[text.index(')', re.search(r'(?m)(?:^|\s)\d+\s*\(', text).end()) + 1:]
+            n, items = _list_body(rest)
+            entries = [tuple(float(x) for x in it.strip('()').split()) if '(' in it or
+                       len(it.split()) > 1 else float(it) for it in items]
+        start = [int(x) for x in start]
+        return [entries[start[i]:start[i + 1]] for i in range(len(start) - 1)]
+    if fmt == 'binary':
+        raise ValueError('%s: binary lists of lists are read in the compact form only' % path)
+    text = data.decode('latin-1')
+    text = text[text.index('}', text.index('FoamFile')) + 1:] if 'FoamFile' in text else text
+    m = re.search(r'(?m)(?:^|\s)(\d+)\s*\(', text)
+    n, i, out = int(m.group(1)), m.end(), []
+    inner = re.compile(r'\s*(\d+)\s*([({])')
+    while len(out) < n:
+        e = inner.match(text, i)
+        k = int(e.group(1))
+        if e.group(2) == '{':
+            j = text.index('}', e.end())
+            v = text[e.end():j].strip().strip('()').split()
+            out.append([tuple(float(x) for x in v) if len(v) > 1 else float(v[0])] * k)
+            i = j + 1
+            continue
+        depth, j = 1, e.end()
+        while depth:
+            depth += {'(': 1, ')': -1}.get(text[j], 0)
+            j += 1
+        body = text[e.end():j - 1]
+        if '(' in body:
+            items = [tuple(float(x) for x in t.split())
+                     for t in re.findall(r'\(([^()]*)\)', body)]
+        else:
+            items = [float(x) for x in body.split()]
+        if len(items) != k:
+            raise ValueError('%s: entry %d: expected %d items, read %d'
+                             % (path, len(out), k, len(items)))
+        out.append(items)
+        i = j
+    return out

@@ -1,15 +1,77 @@
 #include "cloudIO.H"
+#include "restartChecks.H"
 #include "vectorConversion.H"
 
 #include "IOField.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
+#include "labelFieldIOField.H"
 #include "labelIOField.H"
 #include "passiveParticleCloud.H"
+#include "scalarFieldIOField.H"
 #include "scalarIOField.H"
+#include "vectorFieldIOField.H"
 #include "vectorIOField.H"
 
 #include <fstream>
+#include <unordered_map>
+
+namespace
+{
+
+// Written with 17 significant digits whatever writePrecision: a restart continues the
+// tangential springs bit for bit.
+class fullPrecision
+{
+    Foam::label old_;
+public:
+    fullPrecision() : old_(Foam::IOstream::defaultPrecision())
+    {
+        Foam::IOstream::defaultPrecision(Foam::max(old_, Foam::label(17)));
+    }
+    ~fullPrecision() { Foam::IOstream::defaultPrecision(old_); }
+};
+
+// A list per particle, written in the compact form (offsets, then all entries) with the
+// compact class name in every format. OpenFOAM's CompactIOField writes ASCII under the
+// IOField<Field<T>> class name, which reconstructPar (v1912) passes over; under the compact
+// name decomposePar and reconstructPar both carry the field.
+template<class Type>
+class compactListField
+:
+    public Foam::CompactIOField<Foam::Field<Type>, Type>
+{
+public:
+    using Foam::CompactIOField<Foam::Field<Type>, Type>::CompactIOField;
+
+    bool writeObject
+    (
+        Foam::IOstream::streamFormat fmt,
+        Foam::IOstream::versionNumber ver,
+        Foam::IOstream::compressionType cmp,
+        const bool valid
+    ) const override
+    {
+        return Foam::regIOobject::writeObject(fmt, ver, cmp, valid);
+    }
+
+    bool writeData(Foam::Ostream& os) const override
+    {
+        Foam::labelList start(this->size() + 1, 0);
+        forAll(*this, i) start[i + 1] = start[i] + (*this)[i].size();
+        Foam::Field<Type> entries(start.last());
+        Foam::label k = 0;
+        forAll(*this, i)
+        {
+            for (const Type& v : (*this)[i]) entries[k++] = v;
+        }
+        os << start << Foam::nl << entries;
+        return os.good();
+    }
+};
+
+} // namespace
+
 
 void Foam::cloudIO::writeParticles
 (
@@ -74,7 +136,7 @@ void Foam::cloudIO::writeParticles
     {
         o->write();
     }
-    writeContactHistory(c.objectPath()/"contactHistory", sys);
+    writeContactFields(c, sys, kept);
 
     // the marker last, on every rank (decomposePar and reconstructPar copy uniform/)
     IOdictionary marker
@@ -110,7 +172,8 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::cloudIO::readRestartState
 (
     const objectRegistry& c,
     const fileName& cloudDir,
-    const word& cloudName
+    const word& cloudName,
+    label n
 )
 {
     const Time& time = c.time();
@@ -118,22 +181,32 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::cloudIO::readRestartState
     {
         return IOobject(name, time.timeName(), c, IOobject::MUST_READ, IOobject::NO_WRITE);
     };
+    const fileName legacy = cloudDir/"contactHistory";
+    const fileName legacyGlobal =
+        time.globalPath()/time.timeName()/cloud::prefix/cloudName/"contactHistory";
     autoPtr<restartState> s(new restartState);
     s->f = vectorIOField(read("f"));
     s->torque = vectorIOField(read("torque"));
     s->Q = scalarIOField(read("Q"));
-    // decomposePar does not split contactHistory: read the undecomposed case's (records of
-    // particles not owned here are ignored by the restore); on one rank the two are one
-    const fileName local = cloudDir/"contactHistory";
-    const fileName global =
-        time.globalPath()/time.timeName()/cloud::prefix/cloudName/"contactHistory";
-    if (isFile(local)) s->history = readContactHistory(local);
-    else if (isFile(global)) s->history = readContactHistory(global);
+    if (isFile(cloudDir/"contactKind"))
+    {
+        s->history = readContactFields(c, cloudDir, n);
+    }
+    else if (isFile(legacy) || isFile(legacyGlobal))
+    {
+        // written before the contact fields: one file, which decomposePar does not split
+        // (records of particles not owned here are ignored by the restore)
+        const fileName f = isFile(legacy) ? legacy : legacyGlobal;
+        s->history = readContactHistory(f);
+        Info<< "thermalDEM: restart reads the contact histories from the older file " << f
+            << nl;
+    }
     else
     {
         FatalErrorInFunction
-            << "restart from " << cloudDir << ": contactHistory is missing (here and in "
-            << global.path() << "), but the cloud was written with its restart state" << nl
+            << "restart from " << cloudDir << ": the contact history (contactKind, "
+            << "contactOther, contactTri, contactShear, contactRoll, contactVn0) is missing,"
+            << " but the cloud was written with its restart state" << nl
             << "    Without it the contacts restart without their tangential history:"
             << " restore it, or restart from an earlier time" << nl << exit(FatalError);
     }
@@ -159,24 +232,103 @@ void Foam::cloudIO::restore(const restartState& state, thermalDEM::System& sys)
 }
 
 
-void Foam::cloudIO::writeContactHistory(const fileName& file, const thermalDEM::System& sys)
+void Foam::cloudIO::writeContactFields
+(
+    const objectRegistry& c,
+    const thermalDEM::System& sys,
+    const std::vector<std::size_t>& kept
+)
 {
-    // One touching contact a line; the class name keeps decomposePar and ParaView off it.
-    const auto records = sys.contactHistory();
-    mkDir(file.path());
-    OFstream os(file);
-    os.precision(17);
-    os  << "FoamFile\n{\n    version 2.0;\n    format ascii;\n"
-        << "    class thermalDEMContactHistory;\n    object contactHistory;\n}\n"
-        << "// gid kind(0 pair, 1 plane, 2 triangle) other tri shear(3) roll(3) vn0\n"
-        << "records " << label(records.size()) << nl;
-    for (const auto& r : records)
+    const auto& P = sys.view();
+    std::unordered_map<std::int64_t, label> index;
+    for (std::size_t k = 0; k < kept.size(); ++k) index[P.gid[kept[k]]] = label(k);
+
+    const label np = label(kept.size());
+    auto io = [&](const word& name)
     {
-        os  << label(r.gid) << ' ' << r.kind << ' ' << label(r.other) << ' ' << r.tri << ' '
-            << r.state.shear.x << ' ' << r.state.shear.y << ' ' << r.state.shear.z << ' '
-            << r.state.roll.x << ' ' << r.state.roll.y << ' ' << r.state.roll.z << ' '
-            << r.state.vn0 << nl;
+        return IOobject(name, c.time().timeName(), c, IOobject::NO_READ, IOobject::NO_WRITE);
+    };
+    compactListField<label> kind(io("contactKind"), np), other(io("contactOther"), np),
+        tri(io("contactTri"), np);
+    compactListField<vector> shear(io("contactShear"), np), roll(io("contactRoll"), np);
+    compactListField<scalar> vn0(io("contactVn0"), np);
+    for (const auto& r : sys.contactHistory())
+    {
+        const auto it = index.find(r.gid);
+        if (it == index.end()) continue;        // a particle outside the mesh (not written)
+        const label k = it->second;
+        kind[k].append(r.kind);
+        other[k].append(label(r.other));
+        tri[k].append(r.tri);
+        shear[k].append(toVector(r.state.shear));
+        roll[k].append(toVector(r.state.roll));
+        vn0[k].append(r.state.vn0);
     }
+    const fullPrecision digits;
+    kind.write();
+    other.write();
+    tri.write();
+    shear.write();
+    roll.write();
+    vn0.write();
+}
+
+
+std::vector<thermalDEM::System::ContactRecord> Foam::cloudIO::readContactFields
+(
+    const objectRegistry& c,
+    const fileName& cloudDir,
+    label n
+)
+{
+    auto read = [&](const word& name)
+    {
+        return IOobject(name, c.time().timeName(), c, IOobject::MUST_READ, IOobject::NO_WRITE);
+    };
+    const labelIOField id(read("id"));
+    // either class: ours (compact), or reconstructPar's ASCII output (IOField<Field<T>>)
+    const labelFieldCompactIOField kind(read("contactKind")), other(read("contactOther")),
+        tri(read("contactTri"));
+    const vectorFieldCompactIOField shear(read("contactShear")), roll(read("contactRoll"));
+    const scalarFieldCompactIOField vn0(read("contactVn0"));
+    restartChecks::requireLength(id, "id", n, cloudDir);
+    restartChecks::requireLength(kind, "contactKind", n, cloudDir);
+    restartChecks::requireLength(other, "contactOther", n, cloudDir);
+    restartChecks::requireLength(tri, "contactTri", n, cloudDir);
+    restartChecks::requireLength(shear, "contactShear", n, cloudDir);
+    restartChecks::requireLength(roll, "contactRoll", n, cloudDir);
+    restartChecks::requireLength(vn0, "contactVn0", n, cloudDir);
+
+    std::vector<thermalDEM::System::ContactRecord> records;
+    for (label k = 0; k < n; ++k)
+    {
+        const label m = kind[k].size();
+        if (other[k].size() != m || tri[k].size() != m || shear[k].size() != m
+         || roll[k].size() != m || vn0[k].size() != m)
+        {
+            FatalErrorInFunction
+                << "restart from " << cloudDir << ": particle " << id[k] << " (entry " << k
+                << ") has " << m << " contacts in contactKind but " << other[k].size() << ", "
+                << tri[k].size() << ", " << shear[k].size() << ", " << roll[k].size() << ", "
+                << vn0[k].size() << " in contactOther, contactTri, contactShear, contactRoll,"
+                << " contactVn0" << nl
+                << "    The contact fields are written together: restore them, or restart"
+                << " from an earlier time" << nl << exit(FatalError);
+        }
+        for (label e = 0; e < m; ++e)
+        {
+            thermalDEM::System::ContactRecord r;
+            r.gid = id[k];
+            r.kind = int(kind[k][e]);
+            r.other = other[k][e];
+            r.tri = int(tri[k][e]);
+            r.state.shear = toVec3(shear[k][e]);
+            r.state.roll = toVec3(roll[k][e]);
+            r.state.vn0 = vn0[k][e];
+            records.push_back(r);
+        }
+    }
+    return records;
 }
 
 

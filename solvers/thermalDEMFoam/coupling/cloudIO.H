@@ -9,8 +9,10 @@ Description
     through a passiveParticleCloud, one IOField per property (U, omega, d, T,
     id), and the restart state beyond them: exact centres (position), the
     last step's force, torque and heat rate (f, torque, Q: velocity Verlet
-    starts from them) and the contact histories (contactHistory, one
-    touching contact a line). Last, on every rank, <time>/uniform/<cloudName>
+    starts from them) and the contact histories (contactKind, contactOther,
+    contactTri, contactShear, contactRoll, contactVn0: one list per particle,
+    one entry per touching contact recorded on it, so that decomposePar and
+    reconstructPar carry them; written with 17 digits). Last, on every rank, <time>/uniform/<cloudName>
     (nParticles: the particles of all ranks): a restart checks that the ranks
     read that many, so that a cloud missing on one rank is not taken for an
     empty rank, and a time whose write did not finish has no marker.
@@ -53,15 +55,24 @@ void writeParticles
 //  <cloudName>), -1 when no rank has that record
 label writtenParticles(const fvMesh& mesh, const word& cloudName);
 
-//- The restart state of the cloud registry c (read from its time), in cloudDir; the
-//  contact history of a decomposed serial state is read from the undecomposed case
+//- The restart state of the cloud registry c (read from its time), in cloudDir, for the
+//  n particles of its positions
 autoPtr<restartState> readRestartState(const objectRegistry& c, const fileName& cloudDir,
-                                       const word& cloudName);
+                                       const word& cloudName, label n);
 
 //- Put the restart state into the initialised system (its owned particles in the order read)
 void restore(const restartState& state, thermalDEM::System& sys);
 
-void writeContactHistory(const fileName& file, const thermalDEM::System& sys);
+//- The contact-history fields of the particles kept (indices into the owned particles)
+void writeContactFields(const objectRegistry& c, const thermalDEM::System& sys,
+                        const std::vector<std::size_t>& kept);
+
+//- The contact records read from the contact-history fields in cloudDir
+std::vector<thermalDEM::System::ContactRecord> readContactFields(const objectRegistry& c,
+                                                                const fileName& cloudDir,
+                                                                label n);
+
+//- The contact records of the one-file format written before the contact fields
 std::vector<thermalDEM::System::ContactRecord> readContactHistory(const fileName& file);
 
 //- At a restart: the field written at the start time, if there is one (the fluid fraction

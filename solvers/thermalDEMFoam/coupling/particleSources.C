@@ -94,7 +94,7 @@ particleSet readCloud
     {
         s.x = vectorIOField(read("position"));
         restartChecks::requireLength(s.x, "position", c.size(), cloudDir);
-        restart = cloudIO::readRestartState(c, cloudDir, cloudName);
+        restart = cloudIO::readRestartState(c, cloudDir, cloudName, c.size());
     }
     const label n = s.x.size();
     restartChecks::requireLength(s.v, "U", n, cloudDir);

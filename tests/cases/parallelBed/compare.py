@@ -11,8 +11,8 @@ Prints the measured differences; exits 1 when one exceeds its tolerance:
   --Tmean    max over bed.dat rows of |Tp_mean_par - Tp_mean_ser| / (Tp_mean_ser - Tp_mean_0);
   --heat     max over bed.dat rows of |residual| / max(|E_particles|, |E_in + wall|) in the
              parallel run (heat conservation: what the particles stored is what came in).
-  --history  the contact histories at the last time (<time>/lagrangian/<cloud>/contactHistory,
-             the parallel one gathered by reconstructContactHistory): the same contacts
+  --history  the contact histories at the last time (<time>/lagrangian/<cloud>/contact*,
+             the parallel ones gathered by reconstructPar): the same contacts
              (gid, kind, other, triangle), and max |state_par - state_ser| over the largest
              |state| of each column below TOL.
 """
@@ -86,13 +86,19 @@ else:
 
 
 def history(case):
+    """The contact histories at the last time, keyed by (gid, kind, other, tri): the shear
+    and rolling springs and vn0 (the cloud's contact fields, one list per particle)."""
     last = foamio.time_dirs(case)[-1]
-    path = os.path.join(case, last, 'lagrangian', 'thermalDEMCloud', 'contactHistory')
+    cloud = os.path.join(case, last, 'lagrangian', 'thermalDEMCloud')
+    field = lambda name: foamio.read_list_of_lists(os.path.join(cloud, 'contact' + name))
+    ids = [int(x) for x in foamio.read_list(os.path.join(cloud, 'id'))]
+    kind, other, tri = field('Kind'), field('Other'), field('Tri')
+    shear, roll, vn0 = field('Shear'), field('Roll'), field('Vn0')
     out = {}
-    with open(path) as f:
-        rows = [line.split() for line in f if line[:1].isdigit()]
-    for r in rows:
-        out[tuple(int(x) for x in r[:4])] = [float(x) for x in r[4:]]
+    for k, gid in enumerate(ids):
+        for e in range(len(kind[k])):
+            key = (gid, int(kind[k][e]), int(other[k][e]), int(tri[k][e]))
+            out[key] = list(shear[k][e]) + list(roll[k][e]) + [vn0[k][e]]
     return out
 
 
