@@ -53,7 +53,7 @@ int main(int argc, char *argv[])
 
     turbulence->validate();
     stopSignals signals(runTime);   // SIGTERM, SIGINT: write the next step and stop
-    bed.write(cloud, Tptr.get(), 0);
+    bed.update(cloud, Tptr.get());
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -99,7 +99,7 @@ int main(int argc, char *argv[])
         // Cells -> particles: the DEM sub-steps
         cloud.evolve(runTime.deltaTValue());
         #include "stopRun.H"
-        bed.write(cloud, Tptr.get(), runTime.deltaTValue());
+        bed.update(cloud, Tptr.get());
 
         cloud.clock().start(phaseClock::output);
         if (runTime.writeTime())

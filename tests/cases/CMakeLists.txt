@@ -32,6 +32,10 @@ endforeach()
 thermalDEM_add_case_test(wallHeatTransfer
     COMMAND ${cases}/wallHeatTransfer/run.sh ${work}/wallHeatTransfer)
 
+# the bed statistics as a function object: writeControl, timeStart, none, -postProcess
+thermalDEM_add_case_test(bedFunctionObject
+    COMMAND ${cases}/bedFunctionObject/run.sh ${work}/bedFunctionObject)
+
 # OpenFOAM's cloudInfo and vtkCloud function objects on the cloud, serial and on 2 ranks
 thermalDEM_add_case_test(cloudFunctionObjects
     COMMAND ${cases}/cloudFunctionObjects/run.sh ${work}/cloudFunctionObjects)

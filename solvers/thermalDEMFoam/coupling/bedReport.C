@@ -1,25 +1,27 @@
 #include "bedReport.H"
 #include "wallFvPatch.H"
 
+namespace Foam
+{
+    defineTypeNameAndDebug(bedReport, 0);
+}
+
+const Foam::word Foam::bedReport::objectName("thermalDEMBedReport");
+
+
 Foam::bedReport::bedReport(const fvMesh& mesh, scalar rhoCp)
 :
+    regIOobject
+    (
+        IOobject
+        (
+            objectName, mesh.time().timeName(), mesh, IOobject::NO_READ,
+            IOobject::NO_WRITE, true
+        )
+    ),
     mesh_(mesh),
     rhoCp_(rhoCp)
-{
-    if (Pstream::master())
-    {
-        const fileName dir =
-            mesh.time().globalPath()/"postProcessing"/"thermalDEM"/mesh.time().timeName();
-        mkDir(dir);
-        os_.reset(new OFstream(dir/"bed.dat"));
-        os_().precision(10);
-        os_()
-            << "# thermalDEM bed statistics, one row per coupling step, SI units (T in K)" << nl
-            << "# time Tp_mean Tp_min Tp_max porosity h_mean Re_mean"
-            << " Q_conv[W] Q_wallCond[W] E_in[J] E_fluid[J] E_particles[J]"
-            << " residual[J] relResidual" << nl;
-    }
-}
+{}
 
 
 Foam::scalar Foam::bedReport::fluidEnergy
@@ -57,12 +59,7 @@ void Foam::bedReport::addBoundaryFluxes
 }
 
 
-void Foam::bedReport::write
-(
-    const thermalDEMCloud& cloud,
-    const volScalarField* T,
-    scalar dt
-)
+void Foam::bedReport::update(const thermalDEMCloud& cloud, const volScalarField* T)
 {
     const auto s = cloud.statistics();
     const scalar Ef = T ? fluidEnergy(cloud.alpha(), *T) : 0;
@@ -73,31 +70,55 @@ void Foam::bedReport::write
         fluid0_ = Ef;
         particles0_ = s.storedHeat;
         wallHeat0_ = s.wallHeat;
-        if (os_.valid()) os_() << "# start: E_fluid " << Ef << " E_particles " << s.storedHeat
-            << nl;
+        lastRowTime_ = mesh_.time().value();
         return;
     }
-    const scalar conv = cloud.heatToParticles();
-    const scalar wall = s.wallHeat - wallHeat0_;
-    const scalar Qconv = dt > 0 ? (conv - lastConv_)/dt : 0;
-    const scalar Qwall = dt > 0 ? (wall - lastWall_)/dt : 0;
-    lastConv_ = conv;
-    lastWall_ = wall;
+    rowValues& r = now_;
+    r.time = mesh_.time().value();
+    r.Tmean = s.Tmean;
+    r.Tmin = s.Tmin;
+    r.Tmax = s.Tmax;
+    r.porosity = s.porosity;
+    r.h = s.h;
+    r.Re = s.Re;
+    r.conv = cloud.heatToParticles();
+    r.wall = s.wallHeat - wallHeat0_;
+    r.dFluid = Ef - fluid0_;
+    r.dParticles = s.storedHeat - particles0_;
+    r.residual = (energyIn_ + r.wall) - (r.dFluid + r.dParticles);
+    scale_ = max
+    (
+        scale_, max(mag(r.dFluid) + mag(r.dParticles), mag(energyIn_) + mag(r.wall))
+    );
+    relativeResidual = scale_ > VSMALL ? r.residual/scale_ : 0;
+    hasRow_ = true;
+}
 
-    const scalar dFluid = Ef - fluid0_;
-    const scalar dParticles = s.storedHeat - particles0_;
-    const scalar residual = (energyIn_ + wall) - (dFluid + dParticles);
-    scale_ = max(scale_, max(mag(dFluid) + mag(dParticles), mag(energyIn_) + mag(wall)));
-    relativeResidual = scale_ > VSMALL ? residual/scale_ : 0;
 
-    if (os_.valid())
-    {
-        os_()
-            << mesh_.time().value() << ' ' << s.Tmean << ' ' << s.Tmin << ' ' << s.Tmax << ' '
-            << s.porosity << ' ' << s.h << ' ' << s.Re << ' ' << Qconv << ' ' << Qwall << ' '
-            << energyIn_ << ' ' << dFluid << ' ' << dParticles << ' ' << residual << ' '
-            << relativeResidual << endl;
-    }
+void Foam::bedReport::writeHeader(Ostream& os) const
+{
+    os  << "# thermalDEM bed statistics, SI units (T in K); Q_conv and Q_wallCond are"
+        << " averaged since the row before (or the start)" << nl
+        << "# time Tp_mean Tp_min Tp_max porosity h_mean Re_mean"
+        << " Q_conv[W] Q_wallCond[W] E_in[J] E_fluid[J] E_particles[J]"
+        << " residual[J] relResidual" << nl
+        << "# start: E_fluid " << fluid0_ << " E_particles " << particles0_ << nl;
+}
+
+
+void Foam::bedReport::writeRow(Ostream& os) const
+{
+    const rowValues& r = now_;
+    const scalar span = r.time - lastRowTime_;
+    const scalar Qconv = span > 0 ? (r.conv - lastRowConv_)/span : 0;
+    const scalar Qwall = span > 0 ? (r.wall - lastRowWall_)/span : 0;
+    lastRowTime_ = r.time;
+    lastRowConv_ = r.conv;
+    lastRowWall_ = r.wall;
+    os  << r.time << ' ' << r.Tmean << ' ' << r.Tmin << ' ' << r.Tmax << ' '
+        << r.porosity << ' ' << r.h << ' ' << r.Re << ' ' << Qconv << ' ' << Qwall << ' '
+        << energyIn_ << ' ' << r.dFluid << ' ' << r.dParticles << ' ' << r.residual << ' '
+        << relativeResidual << endl;
 }
 
 
