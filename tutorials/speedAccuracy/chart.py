@@ -18,14 +18,13 @@ Cost: cpu, the solver's ExecutionTime [s] (CPU time of the process; clock = Cloc
 wall time, is in the CSV too).
 Noise floor: the same measures between flagship_N201 (the flagship with a 0.5 % shorter DEM
 step) and the flagship.
-Writes <out>/speedAccuracy.csv, speedAccuracy.png (error vs CPU time, log-log, Pareto front,
-noise floor; outlet RMS, outlet t50 and Tp_mean), curves.png (the curves themselves).
+Writes <out>/speedAccuracy.csv (the errors), curves.csv (the curves on the grid), then
+plots.py draws speedAccuracy.png and curves.png from those two files alone.
 """
 import argparse, csv, glob, json, os
 import numpy as np
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
+
+import plots
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 T0, TIN = 298.15, 373.15
@@ -84,6 +83,23 @@ def pareto(points, ctol=1.05, etol=1.05):
                    for j, (c2, e2) in enumerate(points) if j != i):
             idx.append(i)
     return sorted(idx, key=lambda i: points[i][0])
+
+
+def write_curves(path, grid, ref, metas):
+    """theta of the outlet T and of the mean particle T of every finished run on the grid,
+    a column each (<name>:outlet, <name>:Tp), the reference first."""
+    cols = {}
+    for m in [ref] + [m for m in metas if m["ok"] and m["name"] != "reference"]:
+        c = curves(m["dir"])
+        for k in ("outlet", "Tp"):
+            th = theta(c[k], grid)
+            if th is not None:
+                cols["%s:%s" % (m["name"], k)] = th
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["t"] + list(cols))
+        for i, t in enumerate(grid):
+            w.writerow(["%.2f" % t] + ["%.4g" % v[i] for v in cols.values()])
 
 
 def main():
@@ -174,79 +190,8 @@ def main():
             w.writerow({k: ("%.4g" % r[k] if isinstance(r.get(k), float) else r.get(k, ""))
                         for k in keys})
 
-    # ---- the chart
-    groups = sorted(set(r["group"] for r in var))
-    marker = {"flagship": ("*", "k"), "E/none": ("o", "tab:red"),
-              "E/ZhouYuZulli": ("s", "tab:blue"), "E/Morris": ("^", "tab:green"),
-              "coupling N": ("D", "tab:purple"), "void fraction": ("P", "tab:orange"),
-              "mesh": ("X", "tab:brown"), "combined": ("h", "tab:olive"),
-              "CFD step": ("D", "tab:purple"), "E (softer)": ("s", "tab:blue")}
-    fig, axs = plt.subplots(1, 3, figsize=(20, 8))
-    for ax, key, title in [(axs[0], "err_outlet", "outlet T: RMS of theta over 0-%g s" % end),
-                           (axs[1], "err_t50", "outlet T: |t50 - t50_ref| [s], theta = 0.5"),
-                           (axs[2], "err_Tp", "mean particle temperature (bed.dat Tp_mean)")]:
-        vk = [r for r in var if r.get(key) is not None]
-        for g in groups:
-            pts = [r for r in vk if r["group"] == g]
-            mk, col = marker.get(g, ("v", "grey"))
-            ax.scatter([r["cpu"] for r in pts], [max(r[key], 1e-5) for r in pts], marker=mk,
-                       color=col, s=140 if g == "flagship" else 60, label=g, zorder=3)
-            for r in pts:
-                ax.annotate(r["name"].replace("_ZhouYuZulli", "_ZYZ"), (r["cpu"], max(r[key], 1e-5)),
-                            fontsize=7, xytext=(4, 3), textcoords="offset points")
-        fr = [vk[i] for i in pareto([(r["cpu"], max(r[key], 1e-5)) for r in vk])]
-        ax.step([r["cpu"] for r in fr], [max(r[key], 1e-5) for r in fr], where="post",
-                color="k", lw=1, ls="--", label="Pareto front", zorder=2)
-        if noise and noise.get(key) is not None:
-            ax.axhline(max(noise[key], 1e-5), color="tab:gray", lw=1, ls="-.",
-                       label="noise floor (%s)" % noise["name"])
-        ax.axvline(ref["cpu"], color="grey", lw=0.8, ls=":")
-        ax.text(ref["cpu"], 0.5, "reference (%.0f s CPU)" % ref["cpu"], rotation=90, fontsize=8,
-                va="center", ha="right", color="grey", transform=ax.get_xaxis_transform())
-        if not vk:
-            ax.text(0.5, 0.5, "no variant has this measure", ha="center",
-                    transform=ax.transAxes)
-            continue
-        ax.set_xscale("log"); ax.set_yscale("log")
-        ax.set_xlabel("CPU time of the run [s] (solver ExecutionTime, %g s of heating)" % end)
-        ax.set_ylabel("|t50 - t50 of the reference| [s]" if key == "err_t50" else
-                      "RMS error of theta = (T - T0)/(Tin - T0) vs reference")
-        ax.set_title(title)
-        ax.grid(True, which="both", alpha=0.3)
-    axs[0].legend(fontsize=8, loc="upper right")
-    fig.suptitle("Speed-accuracy: shortened liquidFluidizedBedHeating (reference: E = %g Pa, "
-                 "%s, deltaT %g s, N %d)" % (ref["E"], ref["corr"], ref["dt"], ref["N"]))
-    failed = ["%s: %s" % (r["name"], r["note"]) for r in rows if r.get("ok") is False]
-    if failed:
-        fig.text(0.01, 0.01, "did not finish (not on the chart):\n" + "\n".join(failed),
-                 fontsize=7, va="bottom", family="monospace")
-    fig.tight_layout(rect=(0, 0.03 + 0.018 * len(failed), 1, 1))
-    fig.savefig(os.path.join(a.out, "speedAccuracy.png"), dpi=72)
-
-    fig, axs = plt.subplots(1, 3, figsize=(18, 5.5))
-    others = [m for m in metas if m["ok"] and m["name"] != "reference"]
-    cmap = plt.get_cmap("tab20")
-    for i, m in enumerate([ref] + others):
-        c = curves(m["dir"])
-        kw = (dict(lw=2.5, color="k") if m["name"] == "reference" else
-              dict(lw=0.9, color=cmap(i % 20), ls="--" if i >= 20 else "-"))
-        if c["outlet"] is not None:
-            th = (c["outlet"][:, 1] - T0) / (TIN - T0)
-            axs[0].plot(c["outlet"][:, 0], th, label=m["name"], **kw)
-            if m["name"] != "reference" and theta(c["outlet"], grid) is not None:
-                axs[1].plot(grid, theta(c["outlet"], grid) - rth["outlet"], **kw)
-        if c["Tp"] is not None:
-            axs[2].plot(c["Tp"][:, 0], (c["Tp"][:, 1] - T0) / (TIN - T0), **kw)
-    axs[0].set_xlim(max(0, end - 2.5), end)
-    axs[1].set_xlim(max(0, end - 2.5), end)
-    axs[0].axhline(0.5, color="grey", lw=0.6, ls=":")
-    for ax, t in zip(axs, ["theta of the outlet T (reference: thick black)",
-                           "outlet theta minus the reference's", "theta of the mean particle T"]):
-        ax.set_xlabel("t [s]"); ax.set_title(t); ax.grid(alpha=0.3)
-    axs[0].legend(fontsize=6, ncol=2, loc="upper left")
-    fig.tight_layout()
-    fig.savefig(os.path.join(a.out, "curves.png"), dpi=55)
-
+    write_curves(os.path.join(a.out, "curves.csv"), grid, ref, metas)
+    plots.plot(a.out)
     print("%-30s %-14s %7s %7s %9s %7s %9s %9s %s" % ("variant", "group", "cpu[s]", "clock",
           "err_out", "t50", "err_t50", "err_Tp", "pareto out/t50/Tp"))
     for r in rows:
