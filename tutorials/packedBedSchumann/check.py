@@ -10,7 +10,8 @@ fluid's neighbours; water's own conduction spreads the front by sqrt(2 kappa t/(
 a = 6 (1-eps)/d, h from Gunn (computed here):
     theta_f = 1 - int_0^xi exp(-(s + eta)) I0(2 sqrt(s eta)) ds
     theta_s = theta_f - exp(-(xi + eta)) I0(2 sqrt(xi eta))
-(Klinkenberg 1948's form; the script checks that it satisfies the two equations).
+(Klinkenberg 1948's form; the integral by scipy's quad, I0 by scipy's i0e; the script checks
+that it satisfies the two equations).
 Tolerance: 0.06 on the normalised temperatures, largest difference over the bed at 4 s and
 8 s. Reason: the TVD convection scheme (limitedLinear) smears a front over two to three
 1.5 mm cells, and the front's own width is about 10 mm; the coupling step dt = 2 ms is
@@ -19,6 +20,10 @@ dt/tau_p = 0.02 of the particles' time constant, an error of 1 % in the exchange
 import math
 import os
 import sys
+
+import numpy as np
+from scipy.integrate import quad
+from scipy.special import i0e
 
 here = os.path.dirname(os.path.abspath(__file__))
 # foamio.py from the project this tutorial is in, else (a copied case) from the one whose
@@ -33,37 +38,16 @@ except ImportError:
     sys.exit('check.py: no foamio.py; in a copied case, source <thermalDEMFoam>/etc/bashrc first')
 
 
-def i0e(x):
-    """exp(-x) I0(x), x >= 0: power series below 40, asymptotic expansion above."""
-    if x < 40:
-        term, total, k = 1.0, 1.0, 0
-        q = x * x / 4
-        while term > 1e-17 * total:
-            k += 1
-            term *= q / (k * k)
-            total += term
-        return total * math.exp(-x)
-    s, term = 1.0, 1.0
-    for k in range(1, 8):
-        term *= (2 * k - 1) ** 2 / (8.0 * x * k)
-        s += term
-    return s / math.sqrt(2 * math.pi * x)
-
-
 def kernel(s, eta):
-    """exp(-(s + eta)) I0(2 sqrt(s eta)), without overflow."""
-    r = 2 * math.sqrt(s * eta)
-    return math.exp(-(math.sqrt(s) - math.sqrt(eta)) ** 2) * i0e(r)
+    """exp(-(s + eta)) I0(2 sqrt(s eta)), as exp(-(sqrt s - sqrt eta)^2) i0e(2 sqrt(s eta))
+    (scipy's exponentially scaled I0) so that it does not overflow."""
+    return np.exp(-(np.sqrt(s) - np.sqrt(eta)) ** 2) * i0e(2 * np.sqrt(s * eta))
 
 
-def theta_f(xi, eta, n=2000):
+def theta_f(xi, eta):
     if eta <= 0:
         return 0.0 if xi > 0 else 1.0
-    h = xi / n
-    acc = kernel(0, eta) + kernel(xi, eta)
-    for k in range(1, n):
-        acc += (4 if k % 2 else 2) * kernel(k * h, eta)
-    return 1 - acc * h / 3
+    return 1 - quad(kernel, 0, xi, args=(eta,), epsabs=1e-13, epsrel=1e-12, limit=200)[0]
 
 
 def theta_s(xi, eta):
@@ -96,9 +80,8 @@ for t in ('4', '8'):
     T = foamio.read_internal_field(os.path.join(case, t, 'T'))
     Tp = foamio.read_list(os.path.join(case, t, 'lagrangian', 'thermalDEMCloud', 'T'))
     ids = foamio.read_list(os.path.join(case, t, 'lagrangian', 'thermalDEMCloud', 'id'))
-    layer_T = [0.0] * layers
-    for i, Ti in zip(ids, Tp):
-        layer_T[int(i) // 64] += Ti / 64
+    # 64 particles per layer, numbered layer by layer from the inlet
+    layer_T = np.bincount(np.asarray(ids, dtype=int) // 64, weights=Tp, minlength=layers) / 64
     ef = es = 0.0
     for k in range(layers):
         z = (k + 0.5) * dz
@@ -115,10 +98,10 @@ for t in ('4', '8'):
     # gradient is 36 to 107 % off in the layers at the bed's edges; drag, Re and h of those
     # layers' particles are computed from it, and 5 % of U is the largest error in them that
     # keeps h (~U^0.7, Gunn) within the 0.06 of the temperatures above.
-    Uz = [u[2] for u in foamio.read_internal_field(os.path.join(case, t, 'U'))]
-    alpha = foamio.read_internal_field(os.path.join(case, t, 'alpha'))
-    err = [al * u / U - 1 for al, u in zip(alpha, Uz)]
-    k = max(range(len(err)), key=lambda i: abs(err[i]))
+    Uz = np.asarray(foamio.read_internal_field(os.path.join(case, t, 'U')))[:, 2]
+    alpha = np.asarray(foamio.read_internal_field(os.path.join(case, t, 'alpha')))
+    err = alpha * Uz / U - 1
+    k = int(np.argmax(np.abs(err)))
     print('t = %s s: largest |alpha U/U_in - 1| over the cell layers %.2g, layer %d (bound 0.05)'
           % (t, abs(err[k]), k))
     ok = ok and abs(err[k]) < 0.05
