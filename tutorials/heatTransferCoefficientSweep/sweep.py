@@ -5,9 +5,9 @@ For each run (one inlet velocity): the mean particle h, the mean particle void f
 (bed.dat 'porosity') and the mean Re_p, averaged over t >= --from; the bed porosity from the
 bed height (1 - N V_p / (W t H), H = mean height of the 20 highest centres + r); the
 equilibrium voidage of a homogeneous bed with the same drag law (Brown-Lawler, chi 4.75, model
-A: F_D = eps (rho_p - rho_f) V_p g), computed here by bisection, independently of the library;
+A: F_D = eps (rho_p - rho_f) V_p g), computed here (scipy's brentq), independently of the library;
 Richardson-Zaki's (n = 2.484, U_t = 0.2272 m/s); and the paper's values. Writes sweep.csv,
-h_vs_porosity.png, h_vs_Re.png.
+then plots.py draws h_vs_porosity.png and h_vs_Re.png from it.
 """
 import argparse
 import csv
@@ -15,9 +15,12 @@ import math
 import os
 import sys
 
+from scipy.optimize import brentq
+
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts'))
 import foamio
+import plots
 
 d, rho_p, rho_f, nu, g = 1.5e-3, 2700.0, 1000.0, 1e-6, 9.81
 W, thick, N = 0.051, 0.0015, 2244
@@ -36,16 +39,9 @@ def equilibrium_voidage(U, chi=4.75):
         Re = U * d / nu
         F = brown_lawler_cd(Re) / 8 * math.pi * rho_f * d ** 2 * U ** 2 * eps ** (-chi)
         return F - eps * (rho_p - rho_f) * V * g
-    lo, hi = 0.3, 1.0
-    if residual(hi) > 0:
+    if residual(1.0) > 0:
         return 1.0
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if residual(mid) > 0:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
+    return brentq(residual, 0.3, 1.0, xtol=1e-14)
 
 
 def richardson_zaki(U, Ut=0.2272, n=2.484):
@@ -85,28 +81,4 @@ for r in rows:
         r['U'], r['h'], r['paper_h'], r['Re'], r['porosity'], r['porosity_height'],
         r['eps_equilibrium'], r['eps_RZ'], r['paper_porosity'],
         100 * (r['porosity_height'] / r['eps_equilibrium'] - 1)))
-try:
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
-except ImportError:
-    print('no matplotlib (apt-get install python3-matplotlib): no plots')
-    sys.exit(0)
-for xkey, xlabel, fname in (('porosity', 'bed porosity (mean particle void fraction; dotted: from bed height)', 'h_vs_porosity.png'),
-                            ('Re', 'mean particle Reynolds number', 'h_vs_Re.png')):
-    fig, ax = plt.subplots(figsize=(5, 4))
-    ax.plot([r[xkey] for r in rows], [r['h'] for r in rows], 'o-', label='thermalDEMFoam (Gunn)')
-    if xkey == 'porosity':
-        ax.plot([r['porosity_height'] for r in rows], [r['h'] for r in rows], 'v:',
-                label='thermalDEMFoam, porosity from bed height')
-        ax.plot([v[0] for v in paper.values()], [v[1] for v in paper.values()], 's--',
-                label='seed paper (Fig. 5)')
-    for r in rows:
-        ax.annotate('%.3g m/s' % r['U'], (r[xkey], r['h']), textcoords='offset points', xytext=(4, 4),
-                    fontsize=7)
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel('mean particle h [W/(m2 K)]')
-    ax.legend()
-    fig.tight_layout()
-    fig.savefig(os.path.join(here, fname), dpi=120)
-print('wrote sweep.csv, h_vs_porosity.png, h_vs_Re.png')
+plots.plot(os.path.join(here, 'sweep.csv'), here)
