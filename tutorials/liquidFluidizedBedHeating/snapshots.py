@@ -1,6 +1,9 @@
 # ParaView (pvbatch) script: particles coloured by temperature beside the fluid temperature
 # field at 0, 2, 5, 10 and 15 s (the seed's Figs. 3-4), from the case's own output through
 # ParaView's OpenFOAM reader, so what a user opens in ParaView is what this shows.
+# Colour: viridis (perceptual), one scale for particles and fluid, spanning each frame's own
+# temperatures (at least 1 K), so that every frame shows its differences; the colour bar gives
+# the numbers.
 #     xvfb-run -a pvbatch snapshots.py <case>          (writes <case>/plots/snapshot_*.png)
 import os
 import sys
@@ -73,8 +76,7 @@ try:
 except AttributeError:
     pass
 lut = GetColorTransferFunction('T')
-lut.ApplyPreset('Jet', True)
-lut.RescaleTransferFunction(298.15, 373.15)
+lut.ApplyPreset('Viridis (matplotlib)', True)
 lut.AutomaticRescaleRangeMode = 'Never'
 
 sd = Show(spheres, view)
@@ -88,24 +90,55 @@ fd.ColorArrayName = ['CELLS', 'T']
 fd.LookupTable = lut
 bar = GetScalarBar(lut, view)
 bar.Title = 'T [K]'
+bar.ComponentTitle = ''
 bar.TitleColor = [0, 0, 0]
 bar.LabelColor = [0, 0, 0]
+bar.TitleFontSize = 18
+bar.LabelFontSize = 16
 bar.Visibility = 1
-bar.ComponentTitle = ''
+bar.WindowLocation = 'Any Location'
+bar.Position = [0.74, 0.30]
+bar.ScalarBarLength = 0.40
 bar.AutomaticLabelFormat = 0
-bar.LabelFormat = '%.0f'
-bar.RangeLabelFormat = '%.0f'
 label = Text()
 ld = Show(label, view)
 ld.Color = [0, 0, 0]
-ld.FontSize = 14
+ld.FontSize = 18
 ld.WindowLocation = 'Upper Center'
+ld.Justification = 'Center'
 
-view.CameraPosition = [0.058, 0.375, 1.2]
-view.CameraFocalPoint = [0.058, 0.375, 0]
+# the two columns (0 .. 0.116 m wide, 0.75 m tall) in the left part of the view, the title
+# above them and the colour bar to their right
+view.CameraPosition = [0.095, 0.395, 1.2]
+view.CameraFocalPoint = [0.095, 0.395, 0]
 view.CameraViewUp = [0, 1, 0]
 view.CameraParallelProjection = 1
-view.CameraParallelScale = 0.39
+view.CameraParallelScale = 0.43
+
+
+def frame_range(t):
+    """Lowest and highest T of the particles and the fluid at t, widened to at least 1 K."""
+    lo, hi = float('inf'), -float('inf')
+    for src, kind in ((spheres if t > 0 else spheres0, 'POINTS'), (fluid, 'CELLS')):
+        src.UpdatePipeline(t)
+        arrays = src.PointData if kind == 'POINTS' else src.CellData
+        if 'T' in arrays.keys():
+            a, b = arrays['T'].GetRange()
+            lo, hi = (a if a < lo else lo), (b if b > hi else hi)   # pvbatch's min is numpy's
+    if hi - lo < 1:
+        mid = 0.5 * (lo + hi)
+        lo, hi = mid - 0.5, mid + 0.5
+    return lo, hi
+
+
+def ticks(lo, hi, most=6):
+    """Round values between lo and hi, at most `most` of them, at a step of 1, 2 or 5 x 10^k."""
+    import math
+    base = 10 ** math.floor(math.log10((hi - lo) / most))
+    step = next(f * base for f in (1, 2, 5, 10) if (hi - lo) / (f * base) <= most)
+    first = math.ceil(lo / step)
+    return [k * step for k in range(first, int(math.floor(hi / step)) + 1)], step
+
 
 scene = GetAnimationScene()
 scene.UpdateAnimationUsingDataTimeSteps()
@@ -119,7 +152,14 @@ for t in times_wanted:
     sd0.Visibility = int(t == 0)
     scene.AnimationTime = near[0]
     view.ViewTime = near[0]
-    label.Text = 't = %g s   particles | fluid T' % t
+    lo, hi = frame_range(near[0])
+    lut.RescaleTransferFunction(lo, hi)
+    values, step = ticks(lo, hi)
+    bar.UseCustomLabels = 1
+    bar.CustomLabels = values
+    bar.AddRangeLabels = 0
+    bar.LabelFormat = '%.0f' if step >= 1 else '%.1f' if step >= 0.1 else '%.2f'
+    label.Text = 't = %g s\nleft: particles    right: fluid\ncolours: this frame\'s range' % t
     name = os.path.join(out, 'snapshot_t%05.2f.png' % t)
     SaveScreenshot(name, view, ImageResolution=[520, 1500])
     written.append(name)
