@@ -33,6 +33,12 @@ def fail(msg):
 
 # --- propertiesKeywords.C -------------------------------------------------------------------
 
+def without_comments(source):
+    """C++ source with its comments blanked, string literals kept."""
+    return re.sub(r'"(?:\\.|[^"\\])*"|//[^\n]*|/\*.*?\*/',
+                  lambda m: m.group(0) if m.group(0).startswith('"') else ' ', source, flags=re.S)
+
+
 def items(body):
     """The comma-separated items of a brace list: nested lists as lists; an item of string
     literals only as one string (adjacent literals joined), anything else as ('expr', text)."""
@@ -83,6 +89,7 @@ def finish(toks):
 
 def keyword_lists(source, lib_defaults):
     """{dictionary: {keyword: (unit, default)}} of every keywordList in source."""
+    source = without_comments(source)
     lists = {}
     for m in re.finditer(r'static const keywordList k\s*(\{.*?\n    \});', source, re.S):
         top = items(m.group(1))[0]
@@ -220,7 +227,7 @@ def solver_reads(solver):
     reads = {}
     for f in sorted(solver.rglob('*')):
         if f.suffix in ('.C', '.H') and f.name != 'propertiesKeywords.H':
-            for m in READ.finditer(f.read_text()):
+            for m in READ.finditer(without_comments(f.read_text())):
                 reads.setdefault(m.group(1), f.relative_to(solver.parent.parent))
     return reads
 
