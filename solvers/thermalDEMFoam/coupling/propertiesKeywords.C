@@ -68,7 +68,7 @@ const Foam::keywordList& Foam::propertiesKeywords::topLevel()
                 "how a particle's volume is mapped to the cells"},
             {"particleVoidFraction", "model name", "cell",
                 "the void fraction a particle's laws see"},
-            {"skin", "[m]", "0", "Verlet skin; 0: 0.1 x the largest radius"},
+            {"skin", "[m]", "0", "Verlet skin; 0: 0.4 x the largest radius"},
             {"rollingFriction", "yes|no", "no", "rolling torque where muRoll > 0"},
             {"conduction", "yes|no", "yes",
                 "particle-particle and particle-wall contact conduction"},
