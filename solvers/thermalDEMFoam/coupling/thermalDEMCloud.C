@@ -219,8 +219,9 @@ void Foam::thermalDEMCloud::buildSystem()
 
     const auto& P = sys_->view();
     values_.cell.assign(P.size(), -1);
-    Info<< "thermalDEM: " << P.nOwned << " particles, " << sys_->meshes().size()
-        << " wall patches" << nl << endl;
+    Info<< "thermalDEM: " << nGlobalParticles() << " particles (all ranks), "
+        << label(sys_->planes().size()) << " plane walls, " << label(sys_->meshes().size())
+        << " triangle-mesh walls" << nl << endl;
 }
 
 
