@@ -32,6 +32,14 @@ endforeach()
 thermalDEM_add_case_test(wallHeatTransfer
     COMMAND ${cases}/wallHeatTransfer/run.sh ${work}/wallHeatTransfer)
 
+# particles carried out through an open outlet (escapePatches): count, mass, energy balance
+thermalDEM_add_case_test(escapingBed
+    COMMAND ${cases}/escapingBed/run.sh ${work}/escapingBed serial)
+thermalDEM_add_case_test(escapingBed.parallel PROCS 2
+    COMMAND ${cases}/escapingBed/run.sh ${work}/escapingBed.parallel parallel)
+thermalDEM_add_case_test(escapingBed.refused
+    COMMAND ${cases}/escapingBed/run.sh ${work}/escapingBed.refused refused)
+
 # the bed statistics as a function object: writeControl, timeStart, none, -postProcess
 thermalDEM_add_case_test(bedFunctionObject
     COMMAND ${cases}/bedFunctionObject/run.sh ${work}/bedFunctionObject)

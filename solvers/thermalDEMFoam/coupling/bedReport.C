@@ -85,10 +85,16 @@ void Foam::bedReport::update(const thermalDEMCloud& cloud, const volScalarField*
     r.wall = s.wallHeat - wallHeat0_;
     r.dFluid = Ef - fluid0_;
     r.dParticles = s.storedHeat - particles0_;
-    r.residual = (energyIn_ + r.wall) - (r.dFluid + r.dParticles);
+    const auto out = cloud.escaped();
+    r.nParticles = cloud.nGlobalParticles();
+    r.nEscaped = out.n;
+    r.escapedMass = out.mass;
+    r.escapedHeat = out.heat;
+    r.residual = (energyIn_ + r.wall - r.escapedHeat) - (r.dFluid + r.dParticles);
     scale_ = max
     (
-        scale_, max(mag(r.dFluid) + mag(r.dParticles), mag(energyIn_) + mag(r.wall))
+        scale_,
+        max(mag(r.dFluid) + mag(r.dParticles), mag(energyIn_) + mag(r.wall) + r.escapedHeat)
     );
     relativeResidual = scale_ > VSMALL ? r.residual/scale_ : 0;
     hasRow_ = true;
@@ -101,7 +107,7 @@ void Foam::bedReport::writeHeader(Ostream& os) const
         << " averaged since the row before (or the start)" << nl
         << "# time Tp_mean Tp_min Tp_max porosity h_mean Re_mean"
         << " Q_conv[W] Q_wallCond[W] E_in[J] E_fluid[J] E_particles[J]"
-        << " residual[J] relResidual" << nl
+        << " residual[J] relResidual N_particles N_escaped M_escaped[kg] E_escaped[J]" << nl
         << "# start: E_fluid " << fluid0_ << " E_particles " << particles0_ << nl;
 }
 
@@ -118,7 +124,8 @@ void Foam::bedReport::writeRow(Ostream& os) const
     os  << r.time << ' ' << r.Tmean << ' ' << r.Tmin << ' ' << r.Tmax << ' '
         << r.porosity << ' ' << r.h << ' ' << r.Re << ' ' << Qconv << ' ' << Qwall << ' '
         << energyIn_ << ' ' << r.dFluid << ' ' << r.dParticles << ' ' << r.residual << ' '
-        << relativeResidual << endl;
+        << relativeResidual << ' ' << r.nParticles << ' ' << r.nEscaped << ' ' << r.escapedMass
+        << ' ' << r.escapedHeat << endl;
 }
 
 

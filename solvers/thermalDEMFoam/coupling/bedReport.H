@@ -7,7 +7,8 @@ Description
     porosity, mean h and Re_p, the heat rates to particles and walls, and the
     running energy balance
 
-        residual = (energy in through the boundaries + heat from walls)
+        residual = (energy in through the boundaries + heat from walls
+                    - heat m c T carried out by particles through escapePatches)
                  - (change of fluid energy + change of particle energy)
 
     of the discrete equations: the boundary fluxes are those of the solved
@@ -45,6 +46,9 @@ class bedReport
         scalar time = 0, Tmean = 0, Tmin = 0, Tmax = 0, porosity = 0, h = 0, Re = 0;
         scalar conv = 0, wall = 0;      // cumulative heat to particles, from walls [J]
         scalar dFluid = 0, dParticles = 0, residual = 0;
+        label nParticles = 0, nEscaped = 0;
+        scalar escapedMass = 0;         // carried out through escapePatches [kg]
+        scalar escapedHeat = 0;         // m c T carried out through escapePatches [J]
     };
     rowValues now_;
     bool hasRow_ = false;

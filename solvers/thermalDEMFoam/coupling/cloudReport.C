@@ -59,7 +59,13 @@ Foam::bedStatistics Foam::cloudReport::statistics
     s.storedHeat = sums[4]; s.wallHeat = sums[5];
     reduce(s.Tmin, minOp<scalar>());
     reduce(s.Tmax, maxOp<scalar>());
-    if (nAll == 0) return bedStatistics();
+    if (nAll == 0)
+    {
+        // no particle left (all escaped, say): no means, but the heats still count
+        bedStatistics none;
+        none.wallHeat = s.wallHeat;
+        return none;
+    }
     s.Tmean /= nAll;
     s.porosity /= nAll;
     s.h /= nAll;

@@ -86,7 +86,9 @@ const Foam::keywordList& Foam::propertiesKeywords::topLevel()
             {"materials", "dictionary", "",
                 "materials { <name> { E; nu; rho; e; mu; lambda; Cp; } }"},
             {"particles", "dictionary", "", "the particles: material, d, T and their positions"},
-            {"walls", "dictionary", "", "the DEM walls: one entry per wall patch"}
+            {"walls", "dictionary", "", "the DEM walls: one entry per wall patch"},
+            {"escapePatches", "(patch names)", "()",
+                "open boundaries the particles leave through (removed, counted in bed.dat)"}
         }
     };
     return k;

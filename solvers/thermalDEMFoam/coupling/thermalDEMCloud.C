@@ -131,6 +131,7 @@ Foam::thermalDEMCloud::thermalDEMCloud
     try
     {
         locator_.reset(new particleLocator(mesh_));
+        escape_.reset(new particleEscape(mesh_, dict_(), *locator_));
         settings_ = readCloudSettings(dict_(), g_);
         couplingLimit_.reset
         (
@@ -313,7 +314,9 @@ void Foam::thermalDEMCloud::locate()
         stop_.request(FUNCTION_NAME, [=](Ostream& os)
         {
             os  << nOutsideAll << " particles are outside the mesh at t = " << t
-                << " (first ids:" << ids.c_str() << ")." << nl << "    ";
+                << " (first ids:" << ids.c_str() << ")." << nl
+                << "    If they may leave through an open boundary, name it in"
+                << " thermalDEMProperties: escapePatches (<patch>);" << nl << "    ";
         });
     }
 }
@@ -438,8 +441,20 @@ void Foam::thermalDEMCloud::evolve(scalar dt)
     fluidParticleExchange::depositImpulses(*cellMap_, impulse, sys_->view().nOwned, dt, Fd_);
     clock_.stop();
 
-    // the particles that left this rank's cells move to their new one; the ghost layer
-    // follows (both do nothing on one rank); a frozen bed does not move
+    // the particles that left through an escape patch are taken out; those that left this
+    // rank's cells move to their new one; the ghost layer follows (both do nothing on one
+    // rank); a frozen bed does not move
+    if (!settings_.frozen && escape_->any())
+    {
+        const particleEscape::carriedOut out = escape_->run(*sys_, values_);
+        migration_->removed(out.n);
+        if (out.n)
+        {
+            Info<< "thermalDEM: " << out.n << " particle(s) left through escapePatches at t = "
+                << mesh_.time().timeName() << " (" << escape_->total().n << " in all, "
+                << nGlobalParticles() << " left)" << nl;
+        }
+    }
     if (!settings_.frozen)
     {
         clock_.start(phaseClock::DEM);

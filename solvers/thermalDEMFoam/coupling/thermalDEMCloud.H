@@ -55,6 +55,7 @@ Description
 #include "fluidParticleExchange.H"
 #include "particleCellMap.H"
 #include "particleCouplingValues.H"
+#include "particleEscape.H"
 #include "particleLocator.H"
 #include "phaseClock.H"
 #include "registeredCloud.H"
@@ -99,6 +100,7 @@ private:
     std::unique_ptr<particleLocator> locator_;
     std::unique_ptr<halo> halo_;
     std::unique_ptr<migration> migration_;
+    std::unique_ptr<particleEscape> escape_;
     std::unique_ptr<particleCellMap> cellMap_;
     std::unique_ptr<fluidParticleExchange> exchange_;
     std::unique_ptr<couplingLimit> couplingLimit_;
@@ -182,6 +184,11 @@ public:
     void printResources(Ostream& os) const
     {
         cloudReport::printResources(os, nParticles(), clock_);
+    }
+    //- What the particles that left through escapePatches carried out since the start
+    particleEscape::carriedOut escaped() const
+    {
+        return escape_ ? escape_->total() : particleEscape::carriedOut();
     }
     //- Heat convected to the particles, all ranks [J] (collective in parallel)
     scalar heatToParticles() const { return report_.totalHeatToParticles(); }

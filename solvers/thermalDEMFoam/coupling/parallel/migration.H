@@ -34,7 +34,7 @@ class migration
     const particleLocator& locator_;
     phaseClock& clock_;
     const bool decomposed_;
-    label nGlobal_ = 0;                 // particles over all ranks (conserved)
+    label nGlobal_ = 0;                 // particles over all ranks (conserved but for removed())
     label motionWarnings_ = 0;
     label nMigrated_ = 0;               // particles that changed rank, cumulative
 
@@ -58,6 +58,10 @@ public:
     //- Move the particles that left to the ranks that hold them (a stop is requested
     //  when the count over the ranks changed)
     void run(particleCouplingValues& values, runStop& stop);
+
+    //- n particles were taken out on purpose (escapePatches) since the last run, over all
+    //  ranks: the count it checks after each migration is lowered by as many
+    void removed(label n) { nGlobal_ -= n; }
 };
 
 } // namespace Foam

@@ -1,0 +1,94 @@
+#include "particleEscape.H"
+#include "vectorConversion.H"
+
+#include "wordRes.H"
+
+Foam::particleEscape::particleEscape
+(
+    const fvMesh& mesh,
+    const dictionary& dict,
+    const particleLocator& locator
+)
+:
+    mesh_(mesh),
+    locator_(locator)
+{
+    const wordRes names(dict.lookupOrDefault<wordRes>("escapePatches", wordRes()));
+    if (names.empty()) return;
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+    const labelList ids = pbm.patchSet(names).sortedToc();
+    if (ids.empty())
+    {
+        wordList valid;
+        for (const polyPatch& pp : pbm) if (!pp.coupled()) valid.append(pp.name());
+        FatalIOErrorInFunction(dict)
+            << "escapePatches " << names << " names no patch of the mesh" << nl
+            << "    Valid: the mesh's patches " << valid << nl << exit(FatalIOError);
+    }
+    const dictionary* walls = dict.findDict("walls");
+    for (const label p : ids)
+    {
+        const polyPatch& pp = pbm[p];
+        if (pp.coupled()) continue;
+        if (walls && walls->found(pp.name(), keyType::REGEX))
+        {
+            FatalIOErrorInFunction(dict)
+                << "escapePatches: patch " << pp.name() << " is also a DEM wall in walls {}"
+                << nl << "    A patch is either a wall the particles meet or an open boundary"
+                << " they leave through: remove it from one of the two" << nl
+                << exit(FatalIOError);
+        }
+        const labelUList& owner = pp.faceCells();
+        forAll(owner, k) faces_[owner[k]].push_back(pp.start() + k);
+        Info<< "thermalDEM: particles leave through patch " << pp.name()
+            << " (escapePatches)" << nl;
+    }
+}
+
+
+Foam::particleEscape::carriedOut Foam::particleEscape::run
+(
+    thermalDEM::System& sys,
+    particleCouplingValues& values
+)
+{
+    carriedOut out;
+    std::vector<std::size_t> leaving;
+    const auto& P = sys.view();
+    const std::size_t n = P.nOwned;
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+    for (std::size_t i = 0; i < n && !faces_.empty(); ++i)
+    {
+        const auto it = faces_.find(i < values.cell.size() ? values.cell[i] : -1);
+        if (it == faces_.end()) continue;
+        const point x = toVector(P.x[i]);
+        bool beyond = false;
+        for (const label f : it->second) beyond = beyond || ((x - Cf[f]) & Sf[f]) > 0;
+        if (!beyond || locator_.treeFindCell(x) >= 0) continue;
+        leaving.push_back(i);
+        const scalar m = P.mass[i];
+        out.n += 1;
+        out.mass += m;
+        out.heat += P.T[i]/P.invHeatCapacity[i];
+        out.momentum += m*toVector(P.v[i]);
+    }
+    if (!leaving.empty())
+    {
+        std::vector<char> isLeaving(n, 0);
+        for (std::size_t i : leaving) isLeaving[i] = 1;
+        std::vector<std::size_t> stay;
+        for (std::size_t i = 0; i < n; ++i) if (!isLeaving[i]) stay.push_back(i);
+        values.keep(stay, n, stay.size());
+        sys.removeOwned(leaving);
+    }
+    reduce(out.n, sumOp<label>());
+    reduce(out.mass, sumOp<scalar>());
+    reduce(out.heat, sumOp<scalar>());
+    reduce(out.momentum, sumOp<vector>());
+    total_.n += out.n;
+    total_.mass += out.mass;
+    total_.heat += out.heat;
+    total_.momentum += out.momentum;
+    return out;
+}

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# escapingBed: the bed carried out through the open outlet (escapePatches), then the checks
+# of check.py. Modes:
+#   serial     one rank
+#   parallel   2 ranks split in x (parallelBed's decomposeParDict): the same checks, and the
+#              particles left on both ranks
+#   refused    escapePatches removed: the run stops when the first particle is out of the
+#              mesh, naming escapePatches, with its state written; escapePatches naming no
+#              patch, or a DEM wall, stops before the first step naming the patches
+#   run.sh <workdir> serial|parallel|refused
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+work=$1; mode=$2
+source "$here/../../../etc/bashrc"
+rm -rf "$work"; mkdir -p "$(dirname "$work")"
+cp -r "$here" "$work"
+cd "$work"
+blockMesh > log.blockMesh 2>&1 || { tail -20 log.blockMesh; exit 1; }
+props=constant/thermalDEMProperties
+case $mode in
+serial)
+    thermalDEMFoam > log.thermalDEMFoam 2>&1 || { tail -30 log.thermalDEMFoam; exit 1; }
+    python3 "$here/check.py" . ;;
+parallel)
+    cp "$here/../parallelBed/system/decomposeParDict" system/
+    decomposePar > log.decomposePar 2>&1 || { tail -20 log.decomposePar; exit 1; }
+    mpirun -np 2 thermalDEMFoam -parallel > log.thermalDEMFoam 2>&1 \
+        || { tail -30 log.thermalDEMFoam; exit 1; }
+    python3 "$here/check.py" . parallel
+    left=$(grep -c "left through escapePatches" log.thermalDEMFoam || true)
+    echo "escape events in the log: $left" ;;
+refused)
+    status=0
+    check() {  # check <log> <exit status> <fragment>...
+        local log=$1 rc=$2; shift 2
+        [ "$rc" != 0 ] || { echo "FAIL: $log: exit 0"; status=1; }
+        for f in "$@"; do
+            grep -qF -- "$f" "$log" || { echo "FAIL: $log lacks \"$f\""; status=1; }
+        done
+        echo "$log: exit $rc, names: $*"
+    }
+    cp $props props.orig
+    sed -i '/^escapePatches/d' $props
+    rc=0; thermalDEMFoam > log.noEscape 2>&1 || rc=$?
+    check log.noEscape $rc "particles are outside the mesh" "escapePatches (<patch>);" "was written"
+    cp props.orig $props
+    sed -i 's/^escapePatches .*/escapePatches   (outlett);/' $props
+    rc=0; thermalDEMFoam > log.noPatch 2>&1 || rc=$?
+    check log.noPatch $rc "escapePatches" "outlett" "names no patch" "outlet"
+    grep -q "^Time = " log.noPatch && { echo "FAIL: log.noPatch: a step was taken"; status=1; }
+    cp props.orig $props
+    sed -i 's/^escapePatches .*/escapePatches   (inlet);/' $props
+    rc=0; thermalDEMFoam > log.wall 2>&1 || rc=$?
+    check log.wall $rc "escapePatches: patch inlet is also a DEM wall"
+    [ $status = 0 ] && echo PASS
+    exit $status ;;
+esac
