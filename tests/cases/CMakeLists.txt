@@ -37,6 +37,8 @@ thermalDEM_add_case_test(escapingBed
     COMMAND ${cases}/escapingBed/run.sh ${work}/escapingBed serial)
 thermalDEM_add_case_test(escapingBed.parallel PROCS 2
     COMMAND ${cases}/escapingBed/run.sh ${work}/escapingBed.parallel parallel)
+thermalDEM_add_case_test(escapingBed.restart
+    COMMAND ${cases}/escapingBed/run.sh ${work}/escapingBed.restart restart)
 thermalDEM_add_case_test(escapingBed.refused
     COMMAND ${cases}/escapingBed/run.sh ${work}/escapingBed.refused refused)
 

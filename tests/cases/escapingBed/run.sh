@@ -4,10 +4,12 @@
 #   serial     one rank
 #   parallel   2 ranks split in x (parallelBed's decomposeParDict): the same checks, and the
 #              particles left on both ranks
+#   restart    0 -> 0.3 s in one go against 0 -> 0.2 s (150 particles gone by then) and a
+#              restart to 0.3 s: every particle file at 0.3 s identical (17 digits)
 #   refused    escapePatches removed: the run stops when the first particle is out of the
 #              mesh, naming escapePatches, with its state written; escapePatches naming no
 #              patch, or a DEM wall, stops before the first step naming the patches
-#   run.sh <workdir> serial|parallel|refused
+#   run.sh <workdir> serial|parallel|restart|refused
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 work=$1; mode=$2
@@ -29,6 +31,28 @@ parallel)
     python3 "$here/check.py" . parallel
     left=$(grep -c "left through escapePatches" log.thermalDEMFoam || true)
     echo "escape events in the log: $left" ;;
+restart)
+    sed -i 's/^writeInterval .*/writeInterval   0.1;/; s/^writePrecision .*/writePrecision  17;/' \
+        system/controlDict
+    cp -r . ../restarted.$$
+    thermalDEMFoam > log.thermalDEMFoam 2>&1 || { tail -30 log.thermalDEMFoam; exit 1; }
+    r=../restarted.$$
+    (cd $r && sed -i 's/^endTime .*/endTime         0.2;/' system/controlDict \
+        && thermalDEMFoam > log.first 2>&1 \
+        && sed -i 's/^endTime .*/endTime         0.3;/' system/controlDict \
+        && thermalDEMFoam > log.second 2>&1) || { tail -30 $r/log.*; exit 1; }
+    gone=$(grep "left through escapePatches" $r/log.first | tail -1 | sed 's/.*(\([0-9]*\) in all.*/\1/')
+    status=0; n=0
+    for f in $(cd 0.3/lagrangian/thermalDEMCloud && ls); do
+        if cmp -s <(sed 1,/^}/d 0.3/lagrangian/thermalDEMCloud/$f) \
+                  <(sed 1,/^}/d $r/0.3/lagrangian/thermalDEMCloud/$f); then n=$((n+1))
+        else echo "FAIL: 0.3/lagrangian/thermalDEMCloud/$f differs after the restart"; status=1; fi
+    done
+    echo "$n cloud files identical at 0.3 s; ${gone:-0} particles had left before the restart at 0.2 s"
+    [ "${gone:-0}" -gt 0 ] || { echo "FAIL: none had left before the restart (vacuous)"; status=1; }
+    rm -rf $r
+    [ $status = 0 ] && echo "PASS: bit for bit across the restart"
+    exit $status ;;
 refused)
     status=0
     check() {  # check <log> <exit status> <fragment>...
