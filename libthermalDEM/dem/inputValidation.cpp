@@ -29,8 +29,9 @@ void validateParticles(const Particles& p, const std::vector<PlaneWall>& planes)
         vec("position", p.x[i]);
         vec("velocity", p.v[i]);
         vec("angular velocity", p.omega[i]);
-        if (!(std::isfinite(p.T[i]) && p.T[i] > 0))
-            throw InputError(w, "temperature", str(p.T[i]), "a finite value > 0 [K]");
+        if (!(std::isfinite(p.T[i]) && p.T[i] > 0 && p.T[i] <= maxTemperature))
+            throw InputError(w, "temperature", str(p.T[i]),
+                             "a value in (0, " + str(maxTemperature) + "] K");
         for (const auto& pl : planes)
         {
             const double d = signedDistance(pl, p.x[i]);
@@ -55,7 +56,8 @@ void validateParticleInit(const ParticleInit& q, double rho, double cp)
 }
 
 void validateOverlaps(const Particles& p, const NeighbourList& nl,
-                      const std::vector<PlaneWall>& planes, double lim)
+                      const std::vector<PlaneWall>& planes,
+                      const std::vector<TriangleWall>& meshes, const WallList& tri, double lim)
 {
     for (std::size_t i = 0; i < p.size(); ++i)
     {
@@ -75,6 +77,19 @@ void validateOverlaps(const Particles& p, const NeighbourList& nl,
             if (frac > lim)
                 throw InputError(particleName(p, i) + " and wall " + pl.name,
                                  "initial overlap / radius", str(frac),
+                                 "<= maxInitialOverlap = " + str(lim));
+        }
+        if (!tri.built(i)) continue;
+        for (std::uint32_t e = tri.start[i]; e < tri.start[i + 1]; ++e)
+        {
+            const TriangleWall& W = meshes[tri.wall[e]];
+            const auto& T = W.triangles[tri.tri[e]];
+            const Vec3 cp = closestPointOnTriangle(p.x[i], W.vertices[T[0]], W.vertices[T[1]],
+                                                   W.vertices[T[2]]);
+            const double frac = (p.radius[i] - norm(p.x[i] - cp)) / p.radius[i];
+            if (frac > lim)
+                throw InputError(particleName(p, i) + " and wall " + W.name + " (triangle "
+                                 + str(tri.tri[e]) + ")", "initial overlap / radius", str(frac),
                                  "<= maxInitialOverlap = " + str(lim));
         }
     }

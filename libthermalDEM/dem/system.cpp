@@ -78,7 +78,8 @@ void System::initialise()
         set_.skin = defaultSkin(rmax);
     }
     rebuildLists();
-    validateOverlaps(p_, nl_, planes_, set_.maxInitialOverlap);
+    validateOverlaps(p_, nl_, planes_, meshes_, walls_.triangles(),
+                     set_.maxInitialOverlap);
     computeForces(ForcePass::setUp);
     assessStability();
     initialised_ = true;

@@ -1,6 +1,8 @@
 // Bad input: each a clear InputError naming the particle or material and the value.
 #include "impact.hpp"
 
+#include "thermalDEM/dem/inputValidation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cfenv>
@@ -16,6 +18,7 @@ struct Case
     Material m = material("steel", 2e8, 0.3, 7800, 0.8, 0.3);
     ParticleInit a, b;
     bool wall = true;
+    bool triangleWall = false;  // the floor as two triangles instead of a plane
     Case()
     {
         a.gid = 17;
@@ -31,7 +34,15 @@ struct Case
         System sys(mats, quietSettings(1e-7));
         sys.addParticle(a);
         sys.addParticle(b);
-        if (wall)
+        if (wall && triangleWall)
+        {
+            TriangleWall w;
+            w.name = "floor";
+            w.vertices = {{-1e-2, -1e-2, 0}, {1e-2, -1e-2, 0}, {1e-2, 1e-2, 0}, {-1e-2, 1e-2, 0}};
+            w.triangles = {{0, 1, 2}, {0, 2, 3}};
+            sys.addWall(w);
+        }
+        else if (wall)
         {
             PlaneWall w;
             w.name = "floor";
@@ -122,6 +133,29 @@ TEST(BadInput, largeInitialOverlap)
     Case c;
     c.b.x = {0, 0, 3.8e-3};     // overlap 0.2 mm = 20 % of the radius
     expectError(c, "particle 17 and particle 18", "overlap", "0.2");
+}
+
+TEST(BadInput, largeInitialOverlapWithATriangleWall)
+{
+    // 87 % of the radius inside the floor made of triangles (once accepted: the check
+    // covered planes only, and the particle was shot off the wall)
+    Case c;
+    c.triangleWall = true;
+    EXPECT_NO_THROW(c.run());
+    c.a.x = {3e-3, 1e-3, 0.13e-3};
+    expectError(c, "particle 17 and wall floor (triangle", "overlap", "0.87");
+    c.a.x = {3e-3, 1e-3, 0.96e-3};     // 4 % inside, below the default 5 %
+    EXPECT_NO_THROW(c.run());
+}
+
+TEST(BadInput, absurdTemperature)
+{
+    // 1e300 K once reached the fluid's linear solver as a floating-point exception
+    Case c;
+    c.a.T = 1e300;
+    expectError(c, "particle 17", "temperature", "1e+300");
+    c.a.T = maxTemperature;
+    EXPECT_NO_THROW(c.run());
 }
 
 TEST(BadInput, outsideTheWalls)
