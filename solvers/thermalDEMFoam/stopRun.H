@@ -8,7 +8,7 @@ if (cloud.stopRequested())
     {
         Info<< "thermalDEM: stopping; writing time " << runTime.timeName() << nl;
         cloud.writeParticles();
-        runTime.writeNow();
+        writeOrStop(runTime, "the fields", [&]() { return runTime.writeNow(); });
         written = "The state at t = " + runTime.timeName() + " was written.";
     }
     cloud.stopRequest().stop(written);

@@ -29,6 +29,7 @@ Description
 #include "runProgress.H"
 #include "turbulentPrandtl.H"
 #include "stopSignals.H"
+#include "writeFailure.H"
 
 int main(int argc, char *argv[])
 {
@@ -106,7 +107,11 @@ int main(int argc, char *argv[])
         {
             cloud.writeParticles();
         }
-        runTime.write();
+        // a failed write (a full disk) stops the run, saying so
+        writeOrStop
+        (
+            runTime, "the fields", [&]() { return runTime.write() || !runTime.writeTime(); }
+        );
         cloud.clock().stop();
 
         #include "reportProgress.H"

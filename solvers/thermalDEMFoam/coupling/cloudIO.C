@@ -4,6 +4,7 @@
 #include "IOField.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
+#include "writeFailure.H"
 #include "labelIOField.H"
 #include "passiveParticleCloud.H"
 #include "scalarIOField.H"
@@ -64,7 +65,8 @@ void Foam::cloudIO::writeParticles
         torque[k] = toVector(P.torque[i]);
         Q[k] = P.Q[i];
     }
-    c.write();
+    const Time& time = mesh.time();
+    writeOrStop(time, c.objectPath(), [&]() { return c.write(); });
     for (const regIOobject* o :
          {static_cast<regIOobject*>(&U), static_cast<regIOobject*>(&omega),
           static_cast<regIOobject*>(&d), static_cast<regIOobject*>(&T),
@@ -72,9 +74,10 @@ void Foam::cloudIO::writeParticles
           static_cast<regIOobject*>(&f), static_cast<regIOobject*>(&torque),
           static_cast<regIOobject*>(&Q)})
     {
-        o->write();
+        writeOrStop(time, o->objectPath(), [&]() { return o->write(); });
     }
-    writeContactHistory(c.objectPath()/"contactHistory", sys);
+    const fileName history = c.objectPath()/"contactHistory";
+    writeOrStop(time, history, [&]() { return writeContactHistory(history, sys); });
 
     // the marker last, on every rank (decomposePar and reconstructPar copy uniform/)
     IOdictionary marker
@@ -86,7 +89,7 @@ void Foam::cloudIO::writeParticles
         )
     );
     marker.add("nParticles", returnReduce(np, sumOp<label>()));
-    marker.regIOobject::write();
+    writeOrStop(time, marker.objectPath(), [&]() { return marker.regIOobject::write(); });
 }
 
 
@@ -159,7 +162,7 @@ void Foam::cloudIO::restore(const restartState& state, thermalDEM::System& sys)
 }
 
 
-void Foam::cloudIO::writeContactHistory(const fileName& file, const thermalDEM::System& sys)
+bool Foam::cloudIO::writeContactHistory(const fileName& file, const thermalDEM::System& sys)
 {
     // One touching contact a line; the class name keeps decomposePar and ParaView off it.
     const auto records = sys.contactHistory();
@@ -177,6 +180,8 @@ void Foam::cloudIO::writeContactHistory(const fileName& file, const thermalDEM::
             << r.state.roll.x << ' ' << r.state.roll.y << ' ' << r.state.roll.z << ' '
             << r.state.vn0 << nl;
     }
+    os.flush();
+    return os.good();
 }
 
 

@@ -61,7 +61,8 @@ autoPtr<restartState> readRestartState(const objectRegistry& c, const fileName& 
 //- Put the restart state into the initialised system (its owned particles in the order read)
 void restore(const restartState& state, thermalDEM::System& sys);
 
-void writeContactHistory(const fileName& file, const thermalDEM::System& sys);
+//- False if the write failed (a full disk)
+bool writeContactHistory(const fileName& file, const thermalDEM::System& sys);
 std::vector<thermalDEM::System::ContactRecord> readContactHistory(const fileName& file);
 
 //- At a restart: the field written at the start time, if there is one (the fluid fraction

@@ -188,7 +188,11 @@ void Foam::thermalDEMCloud::buildSystem()
     thermalDEM::DEMSettings s = settings_.dem;
     s.log = [](const std::string& line) { Info<< "thermalDEM: " << line.c_str() << nl; };
     // ghosts follow their owners every sub-step (nothing to do on one rank)
-    s.afterDrift = [this]() { halo_->refresh(); };
+    s.afterDrift = [this]()
+    {
+        fault_.check(mesh_.time().value());
+        halo_->refresh();
+    };
 
     try
     {
@@ -407,9 +411,51 @@ std::vector<thermalDEM::Vec3> Foam::thermalDEMCloud::moveParticles(scalar dt)
 }
 
 
+template<class Phase>
+void Foam::thermalDEMCloud::guarded(const char* phase, Phase&& run)
+{
+    try
+    {
+        run();
+    }
+    catch (const std::exception& err)
+    {
+        const std::string what = err.what();
+        const word t = mesh_.time().timeName();
+        if (Pstream::parRun())
+        {
+            FatalErrorIn(phase)
+                << "the library stopped the step to t = " << t << " on rank "
+                << Pstream::myProcNo() << ": " << what.c_str() << nl
+                << "    The ranks cannot write together after an error on one of them"
+                << " (the others wait in an exchange): the last written time holds the state."
+                << nl << exit(FatalError);
+        }
+        stop_.request(phase, [=](Ostream& os)
+        {
+            os  << "the library stopped the step to t = " << t << ": " << what.c_str() << nl
+                << "    The particles are written as the error left them. ";
+        });
+    }
+}
+
+
 void Foam::thermalDEMCloud::prepare(scalar dt)
 {
     if (!active_) return;
+    guarded("thermalDEMCloud::prepare", [&]() { prepareStep(dt); });
+}
+
+
+void Foam::thermalDEMCloud::evolve(scalar dt)
+{
+    if (!active_) return;
+    guarded("thermalDEMCloud::evolve", [&]() { evolveStep(dt); });
+}
+
+
+void Foam::thermalDEMCloud::prepareStep(scalar dt)
+{
     // keep the fluid fraction of the last step as the old time of this one (d(alpha)/dt)
     alpha_.oldTime();
     locate();
@@ -425,9 +471,8 @@ void Foam::thermalDEMCloud::prepare(scalar dt)
 }
 
 
-void Foam::thermalDEMCloud::evolve(scalar dt)
+void Foam::thermalDEMCloud::evolveStep(scalar dt)
 {
-    if (!active_) return;
     checkSubSteps(dt);
     if (stop_.requested()) return;
 

@@ -35,7 +35,8 @@ Description
                       (nothing on one rank)
 
     A phase that finds the run cannot go on requests a stop (runStop) and
-    returns; the solver writes the state and stops (stopRun.H).
+    returns; the solver writes the state and stops (stopRun.H). An error the
+    library throws during a step does the same (guarded).
 
     The exchange laws and the exactness of the heat exchange: fluidParticleExchange.H.
 
@@ -52,6 +53,7 @@ Description
 #include "cloudReport.H"
 #include "cloudSettings.H"
 #include "couplingLimit.H"
+#include "faultTest.H"
 #include "fluidParticleExchange.H"
 #include "particleCellMap.H"
 #include "particleCouplingValues.H"
@@ -114,6 +116,7 @@ private:
     cloudReport report_;
     phaseClock clock_;
     runStop stop_;
+    faultTest fault_;                   // THERMALDEM_FAULT_AT: the suite's library error
 
     //- The particles in the mesh's registry, for cloudInfo and vtkCloud
     std::unique_ptr<registeredCloud> registered_;
@@ -132,6 +135,16 @@ private:
     void interpolate(scalar dt);
     //- The DEM sub-steps (or a held bed's step); returns the particles' drag impulses
     std::vector<thermalDEM::Vec3> moveParticles(scalar dt);
+
+    //- Run a coupling phase; an error the library throws in it (a law refusing its input,
+    //  a failed consistency check) becomes a stop request naming the phase and the time, so
+    //  that the solver writes the state reached (stopRun.H). In parallel the other ranks
+    //  may be waiting in an exchange this rank will not reach: the run stops at once with
+    //  the message (FatalError ends every rank) and the last written time holds the state.
+    template<class Phase>
+    void guarded(const char* phase, Phase&& run);
+    void prepareStep(scalar dt);
+    void evolveStep(scalar dt);
 
 public:
 
