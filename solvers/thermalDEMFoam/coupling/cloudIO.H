@@ -21,6 +21,7 @@ Description
 #include "fvMesh.H"
 #include "vectorField.H"
 #include "autoPtr.H"
+#include "restartChecks.H"
 
 #include "thermalDEM/dem/system.hpp"
 
@@ -67,8 +68,9 @@ std::vector<thermalDEM::System::ContactRecord> readContactHistory(const fileName
 
 //- At a restart: the field written at the start time, if there is one (the fluid fraction
 //  the last step used, the drag impulses it deposited)
+//  (on every rank or none: restartChecks::requireOnEveryRank); true if read
 template<class FieldType>
-void readIfPresent(FieldType& field)
+bool readIfPresent(FieldType& field)
 {
     const fvMesh& mesh = field.mesh();
     IOobject io
@@ -76,11 +78,14 @@ void readIfPresent(FieldType& field)
         field.name(), mesh.time().timeName(), mesh, IOobject::MUST_READ,
         IOobject::NO_WRITE, false
     );
-    if (io.typeHeaderOk<FieldType>(true))
+    const bool here = io.typeHeaderOk<FieldType>(true);
+    restartChecks::requireOnEveryRank(io, here);
+    if (here)
     {
         field == FieldType(io, mesh);
         Info<< "thermalDEM: restart reads " << field.name() << nl;
     }
+    return here;
 }
 
 } // namespace cloudIO

@@ -4,6 +4,8 @@
 #include "propertiesKeywords.H"
 #include "vectorConversion.H"
 
+#include "thermalDEM/dem/inputValidation.hpp"
+
 #include "labelIOList.H"
 #include "wallPolyPatch.H"
 
@@ -150,11 +152,13 @@ void Foam::addDEMWalls(const fvMesh& mesh, const dictionary& dict, thermalDEM::S
         if (!w.thermal.adiabatic)
         {
             w.thermal.T = r.get<scalar>("T");
-            if (!(std::isfinite(w.thermal.T) && w.thermal.T > 0))
+            const scalar T = w.thermal.T;
+            if (!(std::isfinite(T) && T > 0 && T <= thermalDEM::maxTemperature))
             {
                 FatalIOErrorInFunction(*wd)
-                    << "wall " << pp.name() << ": T " << w.thermal.T << " is not valid;"
-                    << " expected a finite temperature > 0 [K]" << nl << exit(FatalIOError);
+                    << "wall " << pp.name() << ": T " << T << " is not valid;"
+                    << " expected a finite temperature > 0 [K] and at most "
+                    << thermalDEM::maxTemperature << " K" << nl << exit(FatalIOError);
             }
         }
         const bool plane = r.get<bool>("plane");

@@ -1,5 +1,7 @@
 #include "fluidInput.H"
 
+#include "thermalDEM/dem/inputValidation.hpp"
+
 #include <cmath>
 
 namespace
@@ -60,13 +62,14 @@ void Foam::checkFluidTemperature(const volScalarField& T)
 {
     auto check = [&T](const scalarField& f, const word& where)
     {
-        const scalar lowest = gMin(f);
-        if (!(std::isfinite(lowest) && lowest > 0))
+        const scalar lowest = gMin(f), highest = gMax(f);
+        const bool low = !(std::isfinite(lowest) && lowest > 0);
+        if (low || !(highest <= thermalDEM::maxTemperature))
         {
             FatalErrorInFunction
-                << T.objectPath() << ": " << where << " holds T " << lowest
-                << ", not valid; expected a finite temperature > 0 [K]" << nl
-                << exit(FatalError);
+                << T.objectPath() << ": " << where << " holds T " << (low ? lowest : highest)
+                << ", not valid; expected a finite temperature > 0 [K] and at most "
+                << thermalDEM::maxTemperature << " K" << nl << exit(FatalError);
         }
     };
     check(T.primitiveField(), "internalField");

@@ -10,7 +10,8 @@ Description
     given) only scales the reported forces and must be > 0 too. A value that
     is not finite and positive stops with a FatalIOError naming the file,
     the keyword, the value and what is valid. The fluid temperature field
-    is checked > 0 K in its cells and on every patch (an inlet below 0 K).
+    is checked > 0 K and at most 5000 K in its cells and on every patch (an
+    inlet below 0 K, a typing error such as 1e300).
 \*---------------------------------------------------------------------------*/
 #ifndef fluidInput_H
 #define fluidInput_H
@@ -28,8 +29,8 @@ carrierFluid readCarrierFluid
     bool withEnergy
 );
 
-//- The fluid temperature (0/T at the start time): every cell and boundary value finite and
-//  > 0 [K], else a FatalError naming the file, the patch (or cell) and the value
+//- The fluid temperature (0/T at the start time): every cell and boundary value finite,
+//  > 0 [K] and at most thermalDEM::maxTemperature, else a FatalError naming the file, the patch (or cell) and the value
 void checkFluidTemperature(const volScalarField& T);
 
 } // namespace Foam

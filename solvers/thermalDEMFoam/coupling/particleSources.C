@@ -3,6 +3,8 @@
 #include "propertiesKeywords.H"
 #include "restartChecks.H"
 
+#include "thermalDEM/dem/inputValidation.hpp"
+
 #include "IFstream.H"
 #include "mathematicalConstants.H"
 #include "labelIOField.H"
@@ -31,6 +33,23 @@ scalar positive(const dictionary& pd, keywordReader& r, const word& key, const c
             << unit << nl << exit(FatalIOError);
     }
     return v;
+}
+
+
+// The particles' temperature: > 0 and at most thermalDEM::maxTemperature (a larger value is
+// a typing error; no solid is known that hot)
+scalar temperature(const dictionary& pd, keywordReader& r)
+{
+    const scalar T = positive(pd, r, "T", "[K]");
+    if (T > thermalDEM::maxTemperature)
+    {
+        FatalIOErrorInFunction(pd)
+            << "particles T " << T << " is not valid; expected a finite value > 0 [K] and at"
+            << " most " << thermalDEM::maxTemperature << " K" << nl
+            << "    (no solid is known to stay solid above about 4200 K, the highest melting"
+            << " points, of refractory carbides)" << nl << exit(FatalIOError);
+    }
+    return T;
 }
 
 
@@ -422,7 +441,7 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
     {
         restartChecks::refuseFreshStartAfterFirstTime(mesh, cloudName);
         restartChecks::refuseCouplingFields(mesh);
-        const scalar d = positive(pd, r, "d", "[m]"), T = positive(pd, r, "T", "[K]");
+        const scalar d = positive(pd, r, "d", "[m]"), T = temperature(pd, r);
         requireSmallerThanMesh(mesh, pd, d);
         if (pd.found("fill"))
         {

@@ -110,3 +110,51 @@ void Foam::restartChecks::warnInexactRestart(const fvMesh& mesh)
             << " (system/controlDict)" << endl;
     }
 }
+
+
+// A field written by every rank at the same time: missing on some (deleted, a write cut
+// short) is not a fresh start on those ranks
+void Foam::restartChecks::requireOnEveryRank(const IOobject& io, bool here)
+{
+    boolList perRank(Pstream::nProcs(), false);
+    perRank[Pstream::myProcNo()] = here;
+    Pstream::gatherList(perRank);
+    Pstream::scatterList(perRank);
+    labelList missing;
+    forAll(perRank, rank)
+    {
+        if (!perRank[rank]) missing.append(rank);
+    }
+    if (missing.size() && missing.size() < perRank.size())
+    {
+        FatalErrorInFunction
+            << "restart at t = " << io.time().timeName() << ": " << io.name()
+            << " is missing on rank(s) " << missing << " but present on the others" << nl
+            << "    (processor<rank>/" << io.time().timeName() << "/" << io.name()
+            << " deleted, or a write cut short?) Restore it, or restart from an earlier time"
+            << nl << exit(FatalError);
+    }
+}
+
+
+// The fluid fraction of a restart: in (0, 1] in every cell (a field from another case, or
+// edited by hand, is not the fraction the last step used)
+void Foam::restartChecks::requireFluidFraction(const volScalarField& alpha)
+{
+    const scalarField& a = alpha.primitiveField();
+    label bad = -1;
+    forAll(a, celli)
+    {
+        if (!(a[celli] > 0 && a[celli] <= 1)) { bad = celli; break; }
+    }
+    if (returnReduce(bad >= 0, orOp<bool>()))
+    {
+        OSstream& os = FatalErrorInFunction;
+        os  << "restart: " << alpha.objectPath().c_str() << " holds alpha ";
+        if (bad >= 0) os << a[bad] << " in cell " << bad;
+        else os << "outside (0, 1] on another rank";
+        os  << ", not valid; expected a fluid fraction in (0, 1]" << nl
+            << "    (the field the last step wrote; restore it, or restart from an earlier"
+            << " time)" << nl << exit(FatalError);
+    }
+}

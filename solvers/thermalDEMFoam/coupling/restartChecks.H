@@ -17,6 +17,8 @@ Description
           of particles that do not exist
       a restart list (U, omega, d, T, id, f, torque, Q, position) whose
           length is not the number of positions
+      a restart's alpha or dragSource on some ranks but not all, or an
+          alpha outside (0, 1]
 
     Each stops with a FatalError naming the time, the files and what to do.
     A restart from ASCII output with writePrecision below 17 is warned about:
@@ -26,6 +28,7 @@ Description
 #define restartChecks_H
 
 #include "fvMesh.H"
+#include "volFields.H"
 
 namespace Foam
 {
@@ -65,6 +68,13 @@ void warnInexactRestart(const fvMesh& mesh);
 
 //- A fresh start: no alpha or dragSource at the start time
 void refuseCouplingFields(const fvMesh& mesh);
+
+//- A restart field (alpha, dragSource) found on some ranks only (here: on this one) stops
+//  every rank, naming those without it
+void requireOnEveryRank(const IOobject& io, bool here);
+
+//- A restart's fluid fraction as read: every cell value in (0, 1]
+void requireFluidFraction(const volScalarField& alpha);
 
 } // namespace restartChecks
 } // namespace Foam

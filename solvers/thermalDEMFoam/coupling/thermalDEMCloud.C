@@ -170,7 +170,7 @@ Foam::thermalDEMCloud::thermalDEMCloud
 
         // A restart continues the coupling where it stopped: the fluid fraction the last step
         // used (the old time of the next) and the drag impulses it deposited
-        cloudIO::readIfPresent(alpha_);
+        if (cloudIO::readIfPresent(alpha_)) restartChecks::requireFluidFraction(alpha_);
         cloudIO::readIfPresent(Fd_);
     }
     catch (const std::exception& err)
