@@ -60,6 +60,19 @@ bool hasProperties(const Foam::fvMesh& mesh)
     return false;
 }
 
+
+// The file's name on the dictionary and its sub-dictionaries ("<file>.particles"), which
+// errors print: in parallel the master reads the file and sends it to the other ranks, whose
+// sub-dictionaries are then named after the stream ("IOstream.particles")
+void nameAfterFile(Foam::dictionary& dict, const Foam::fileName& name)
+{
+    dict.name() = name;
+    for (Foam::entry& e : dict)
+    {
+        if (e.isDict()) nameAfterFile(e.dict(), Foam::fileName(name + "." + e.keyword()));
+    }
+}
+
 } // namespace
 
 
@@ -126,6 +139,7 @@ Foam::thermalDEMCloud::thermalDEMCloud
             )
         )
     );
+    nameAfterFile(dict_(), mesh_.time().globalPath()/mesh_.time().constant()/dict_->name());
     // Every input error the library finds while the cloud is set up (a model coefficient out
     // of range, a particle or material value it cannot take) stops here, naming the file
     try
