@@ -53,16 +53,28 @@ foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedMo
         emptyProperties headerlessProperties wallEntryNoPatch fillNumberNegative emptyPositions
         particleTemperatureZero wallTemperatureNegative inletTemperatureNegative alphaAtStart
         initialOverlap fillTooDense diameterInMillimetres
+        # an error of the library during the run: the state is written
+        libraryErrorInRun
+        # plausibility before the first step: a particle inside a triangle wall, absurd
+        # temperatures; a Courant number above maxCo is warned about
+        particleInsideTriangleWall particleTemperatureAbsurd inletTemperatureAbsurd
+        wallTemperatureAbsurd courantAboveMaxCo
         # restarts: every list as long as the positions, nothing re-created from constant/
         restartTEmpty restartTShort restartIdShort restartOmegaShort restartQShort
         restartWithoutCloud restartWithoutCloudOrMarker restartWithoutExactPositions
-        restartWithoutContactHistory restartUnfinishedWrite)
+        restartWithoutContactHistory restartUnfinishedWrite restartAlphaOutOfRange)
     thermalDEM_add_case_test(badInput.${variant}
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
 endforeach()
+# a full disk while writing (a small tmpfs; skipped where mount is not permitted)
+thermalDEM_add_case_test(badInput.diskFull
+    COMMAND ${cases}/badInput.sh diskFull ${work}/badInput.diskFull)
+set_tests_properties(badInput.diskFull PROPERTIES SKIP_RETURN_CODE 77)
 # ... on 2 ranks: one processor's cloud missing stops every rank (no hang); a particle
-# outside the mesh named by its id
-foreach(variant restartOneRankCloudMissing particleOutsideMeshParallel)
+# outside the mesh named by its id; a restart field missing on one rank; a sub-dictionary's
+# error naming the file
+foreach(variant restartOneRankCloudMissing particleOutsideMeshParallel
+        restartOneRankAlphaMissing subDictionaryErrorParallel)
     thermalDEM_add_case_test(badInput.${variant} PROCS 2
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
 endforeach()

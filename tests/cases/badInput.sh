@@ -12,6 +12,9 @@ source "$here/../../etc/bashrc"
 rm -rf "$work"; cp -r "$here/heatingBed" "$work"; cd "$work"
 props=constant/thermalDEMProperties
 written=""          # a time folder that must exist afterwards
+reject=()           # text that must not be in the log (a stream's name for the file's)
+warnOnly=""         # set: the input is warned about, the run goes on and ends with status 0
+log=log.thermalDEMFoam
 tp=constant/transportProperties
 cloud=0.002/lagrangian/thermalDEMCloud
 np=1                # ranks (a parallel variant decomposes the case in x, as parallelBed)
@@ -214,6 +217,58 @@ fillTooDense)
 diameterInMillimetres)
     sed -i 's/^    d             0.0015;/    d             1.5;/' $props
     expect=("particles d 1.5 [m] is larger than the mesh" "d 0.0015 for 1.5 mm" "thermalDEMProperties") ;;
+libraryErrorInRun)
+    # a library error in the DEM sub-steps of the step to 0.003 s (faultTest.H): the run
+    # stops with its message and writes the state it reached
+    export THERMALDEM_FAULT_AT=0.0025
+    expect=("the library stopped the step to t = 0.003" "THERMALDEM_FAULT_AT = 0.0025 is not valid"
+            "The state at t = 0.003 was written")
+    written=any ;;
+particleInsideTriangleWall)
+    # one more particle, 87 % of its radius inside the side wall x = 0 (a triangle wall;
+    # once accepted and shot off at 0.69 m/s)
+    python3 - <<'PY2'
+f = 'constant/particlePositions'
+s = open(f).read().replace('\n294\n(', '\n295\n(').rstrip()
+open(f, 'w').write(s[:-1] + '(9.75e-05 0.006 0.05)\n)\n')
+PY2
+    expect=("particle 294 and wall walls (triangle" "initial overlap / radius = 0.87"
+            "maxInitialOverlap = 0.05" "thermalDEMProperties") ;;
+particleTemperatureAbsurd)
+    # once a floating-point exception in the fluid's linear solver
+    sed -i 's/^    T             298.15;/    T             1e300;/' $props
+    expect=("particles T 1e+300 is not valid" "at most 5000 K" "melting" "thermalDEMProperties") ;;
+inletTemperatureAbsurd)
+    sed -i 's/value uniform 353.15;/value uniform 1e300;/' 0/T
+    expect=("patch inlet holds T 1e+300" "at most 5000 K" "0/T") ;;
+wallTemperatureAbsurd)
+    sed -i 's/^    walls { material aluminium; rigid yes; thermal adiabatic; }/    walls { material aluminium; rigid yes; thermal fixedTemperature; T 1e300; }/' $props
+    expect=("wall walls: T 1e+300 is not valid" "at most 5000 K" "thermalDEMProperties") ;;
+courantAboveMaxCo)
+    # the fluid alone at a 2 s step: Courant 3.33 at the inlet cells (0.5 sum |phi| dt / V),
+    # above maxCo 1 (the default): warned about, not refused
+    rm $props
+    sed -i 's/^deltaT .*/deltaT          2;/; s/^endTime .*/endTime         2;/; s/^writeInterval .*/writeInterval   2;/' system/controlDict
+    warnOnly=yes
+    expect=("the Courant number of the first step is 3.33" "above maxCo 1" "deltaT 2 s"
+            "adjustTimeStep yes with maxCo") ;;
+diskFull)
+    # the disk fills while t = 0.002 is written: the case on a tmpfs 100 kB larger than the
+    # meshed case (a write takes about 220 kB), the log outside it; needs root (mount),
+    # skipped (status 77) where mounting is not permitted
+    sed -i 's/^endTime .*/endTime         0.002;/; s/^writeInterval .*/writeInterval   0.002;/' \
+        system/controlDict
+    blockMesh > log.blockMesh 2>&1
+    need=$(du -sk 0 constant system | awk '{s += $1} END {print s}')
+    mkdir full
+    if ! mount -t tmpfs -o size=$((need + 100))k tmpfs full 2> log.mount; then
+        echo "SKIP: diskFull: mount -t tmpfs not permitted ($(cat log.mount))"; exit 77
+    fi
+    trap 'cd "$work"; umount "$work/full"' EXIT
+    cp -r 0 constant system full/; cd full
+    log=$work/log.thermalDEMFoam
+    expect=("failed: no space left on the device holding" "No space left on device"
+            "restart from the last complete time") ;;
 restartTEmpty)
     prerun
     python3 -c "
@@ -249,6 +304,24 @@ restartUnfinishedWrite)
     # killed while writing: the cloud's marker (written last) and its last files missing
     prerun; rm 0.002/uniform/thermalDEMCloud $cloud/contactHistory
     expect=("has no \"0.002/uniform/thermalDEMCloud\", which is written last" "did not finish" "Restart from the time before (0") ;;
+restartAlphaOutOfRange)
+    # the fluid fraction the last step wrote, replaced by values above 1
+    prerun
+    python3 -c "
+import re; f = '0.002/alpha'; s = open(f).read()
+s, n = re.subn(r'internalField\s+nonuniform[^;]*;', 'internalField   uniform 1.5;', s)
+assert n == 1; open(f, 'w').write(s)"
+    expect=("0.002/alpha holds alpha 1.5 in cell 0" "expected a fluid fraction in (0, 1]") ;;
+restartOneRankAlphaMissing)
+    # 2 ranks, processor1's alpha deleted: every rank stops, naming the rank
+    np=2; prerun; rm processor1/0.002/alpha
+    expect=("alpha is missing on rank(s) 1(1) but present on the others") ;;
+subDictionaryErrorParallel)
+    # on 2 ranks an error in a sub-dictionary names the file, not the stream it came through
+    np=2
+    sed -i 's/^    T             298.15;/    T             0;/' $props
+    expect=("particles T 0 is not valid" "thermalDEMProperties")
+    reject=("IOstream") ;;
 restartOneRankCloudMissing)
     # 2 ranks, processor0's cloud deleted: every rank must stop (no hang, no particle lost)
     np=2; prerun; rm -r processor0/$cloud
@@ -261,16 +334,23 @@ if [ $np != 1 ] && [ ! -d processor0 ]; then
     cp "$here/parallelBed/system/decomposeParDict" system/
     decomposePar > log.decomposePar 2>&1
 fi
-if solve > log.thermalDEMFoam 2>&1; then
-    echo "FAIL: $variant: the run did not stop"; exit 1
+if solve > "$log" 2>&1; then
+    [ -n "$warnOnly" ] || { echo "FAIL: $variant: the run did not stop"; exit 1; }
+elif [ -n "$warnOnly" ]; then
+    tail -20 "$log"; echo "FAIL: $variant: a warning only, but the run stopped"; exit 1
 fi
-if [ $np != 1 ] && grep -q "^Time = " log.thermalDEMFoam; then
+if [ $np != 1 ] && grep -q "^Time = " "$log"; then
     echo "FAIL: $variant: the run stepped before stopping"; exit 1
 fi
 status=0
 for e in "${expect[@]}"; do
-    if ! grep -qF -- "$e" log.thermalDEMFoam; then
+    if ! grep -qF -- "$e" "$log"; then
         echo "FAIL: $variant: message lacks '$e'"; status=1
+    fi
+done
+for e in "${reject[@]}"; do
+    if grep -qF -- "$e" "$log"; then
+        echo "FAIL: $variant: message holds '$e'"; status=1
     fi
 done
 if [ -n "$written" ]; then
@@ -281,6 +361,7 @@ if [ -n "$written" ]; then
         echo "state at t = $last was written"
     fi
 fi
-grep -B1 -A6 "FATAL" log.thermalDEMFoam | head -12
-[ $status = 0 ] && echo "PASS: $variant stopped with a clear message"
+grep -B1 -A6 "FATAL" "$log" | head -12 || true
+grep -A4 "^--> FOAM Warning" "$log" | head -8 || true
+[ $status = 0 ] && echo "PASS: $variant ${warnOnly:+warned}${warnOnly:-stopped} with a clear message"
 exit $status
