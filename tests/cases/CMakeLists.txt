@@ -62,7 +62,8 @@ foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedMo
         # restarts: every list as long as the positions, nothing re-created from constant/
         restartTEmpty restartTShort restartIdShort restartOmegaShort restartQShort
         restartWithoutCloud restartWithoutCloudOrMarker restartWithoutExactPositions
-        restartWithoutContactHistory restartUnfinishedWrite restartAlphaOutOfRange)
+        restartWithoutContactHistory restartUnfinishedWrite restartAlphaOutOfRange
+        restartWithoutPositions)
     thermalDEM_add_case_test(badInput.${variant}
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
 endforeach()

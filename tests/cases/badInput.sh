@@ -297,6 +297,11 @@ restartWithoutCloudOrMarker)
 restartWithoutExactPositions)
     prerun; rm $cloud/position
     expect=("position (the exact centres) is missing" "$cloud") ;;
+restartWithoutPositions)
+    # OpenFOAM's own cloud files (positions, coordinates) deleted, the exact centres kept
+    prerun; rm -f $cloud/positions $cloud/coordinates
+    expect=("position holds 294 entries but the positions hold 0 particles"
+            "no particle was read from" "positions: is that file missing?") ;;
 restartWithoutContactHistory)
     prerun; rm $cloud/contactHistory
     expect=("contactHistory is missing" "$cloud") ;;

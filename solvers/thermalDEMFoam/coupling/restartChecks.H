@@ -45,11 +45,19 @@ inline void requireLength
 {
     if (l.size() != n)
     {
-        FatalErrorInFunction
-            << "restart from " << cloudDir << ": " << name << " holds " << l.size()
-            << " entries but the positions hold " << n << " particles" << nl
-            << "    (" << (cloudDir/name) << " truncated, or written by another run?)"
-            << nl << exit(FatalError);
+        OSstream& os = FatalErrorInFunction;
+        os  << "restart from " << cloudDir << ": " << name << " holds " << l.size()
+            << " entries but the positions hold " << n << " particles" << nl;
+        if (n == 0)
+        {
+            os  << "    (no particle was read from " << (cloudDir/"positions").c_str()
+                << ": is that file missing?)" << nl;
+        }
+        else
+        {
+            os  << "    (" << (cloudDir/name) << " truncated, or written by another run?)" << nl;
+        }
+        os  << exit(FatalError);
     }
 }
 
