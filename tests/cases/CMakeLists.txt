@@ -75,7 +75,7 @@ set_tests_properties(badInput.diskFull PROPERTIES SKIP_RETURN_CODE 77)
 # outside the mesh named by its id; a restart field missing on one rank; a sub-dictionary's
 # error naming the file
 foreach(variant restartOneRankCloudMissing particleOutsideMeshParallel
-        restartOneRankAlphaMissing subDictionaryErrorParallel)
+        restartOneRankAlphaMissing subDictionaryErrorParallel libraryErrorInRunParallel)
     thermalDEM_add_case_test(badInput.${variant} PROCS 2
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
 endforeach()

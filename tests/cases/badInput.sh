@@ -15,6 +15,7 @@ written=""          # a time folder that must exist afterwards
 reject=()           # text that must not be in the log (a stream's name for the file's)
 warnOnly=""         # set: the input is warned about, the run goes on and ends with status 0
 log=log.thermalDEMFoam
+inRun=""            # set: the error is met during the run (a parallel variant may step first)
 tp=constant/transportProperties
 cloud=0.002/lagrangian/thermalDEMCloud
 np=1                # ranks (a parallel variant decomposes the case in x, as parallelBed)
@@ -269,6 +270,13 @@ diskFull)
     log=$work/log.thermalDEMFoam
     expect=("failed: no space left on the device holding" "No space left on device"
             "restart from the last complete time") ;;
+libraryErrorInRunParallel)
+    # the same on 2 ranks: one rank cannot write while the other waits in an exchange, so
+    # every rank stops at once (no hang) and the message names the last written time
+    np=2; inRun=yes
+    export THERMALDEM_FAULT_AT=0.0025
+    expect=("the library stopped the step to t = 0.003 on rank"
+            "THERMALDEM_FAULT_AT = 0.0025 is not valid" "the last written time holds the state") ;;
 restartTEmpty)
     prerun
     python3 -c "
@@ -344,7 +352,7 @@ if solve > "$log" 2>&1; then
 elif [ -n "$warnOnly" ]; then
     tail -20 "$log"; echo "FAIL: $variant: a warning only, but the run stopped"; exit 1
 fi
-if [ $np != 1 ] && grep -q "^Time = " "$log"; then
+if [ $np != 1 ] && [ -z "$inRun" ] && grep -q "^Time = " "$log"; then
     echo "FAIL: $variant: the run stepped before stopping"; exit 1
 fi
 status=0

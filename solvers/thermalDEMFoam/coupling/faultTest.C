@@ -1,5 +1,7 @@
 #include "faultTest.H"
 
+#include "UPstream.H"
+
 #include "thermalDEM/common/error.hpp"
 
 #include <cstdlib>
@@ -16,7 +18,8 @@ Foam::faultTest::faultTest()
 
 void Foam::faultTest::check(double time) const
 {
-    if (armed() && time > at_)
+    // on the last rank only: in parallel the others are then waiting in an exchange
+    if (armed() && time > at_ && UPstream::myProcNo() == UPstream::nProcs() - 1)
     {
         throw thermalDEM::InputError
         (
