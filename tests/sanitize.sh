@@ -2,7 +2,7 @@
 # AddressSanitizer + UndefinedBehaviorSanitizer run: builds the library, the unit tests and the
 # solver with -fsanitize=address,undefined into build-sanitize/ (build/ is not touched), runs
 # every unit-test executable and three short solver cases, and reports any sanitizer finding.
-#   tests/sanitize.sh [-j N]        (about 15 min on 2 cores; use nice on a shared machine)
+#   tests/sanitize.sh [-j N]        (40 min on 2 shared cores, nearly all the build; use nice)
 # Exit status 0 only if every unit test and case passed with no sanitizer report.
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -14,9 +14,10 @@ flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recove
 start=$SECONDS
 
 echo "sanitize: configuring and building in $build"
+mkdir -p "$build"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-    > "$build.cmake.log" 2>&1 || { tail -30 "$build.cmake.log"; exit 1; }
+    > "$build/cmake.log" 2>&1 || { tail -30 "$build/cmake.log"; exit 1; }
 cmake --build "$build" -j "$jobs" > "$build/build.log" 2>&1 \
     || { grep -m20 -B2 -A6 "error" "$build/build.log"; exit 1; }
 echo "sanitize: built in $((SECONDS - start)) s"
