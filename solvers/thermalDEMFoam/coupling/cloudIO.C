@@ -6,6 +6,7 @@
 #include "IOdictionary.H"
 #include "OFstream.H"
 #include "labelFieldIOField.H"
+#include "writeFailure.H"
 #include "labelIOField.H"
 #include "passiveParticleCloud.H"
 #include "scalarFieldIOField.H"
@@ -126,7 +127,8 @@ void Foam::cloudIO::writeParticles
         torque[k] = toVector(P.torque[i]);
         Q[k] = P.Q[i];
     }
-    c.write();
+    const Time& time = mesh.time();
+    writeOrStop(time, c.objectPath(), [&]() { return c.write(); });
     for (const regIOobject* o :
          {static_cast<regIOobject*>(&U), static_cast<regIOobject*>(&omega),
           static_cast<regIOobject*>(&d), static_cast<regIOobject*>(&T),
@@ -134,7 +136,7 @@ void Foam::cloudIO::writeParticles
           static_cast<regIOobject*>(&f), static_cast<regIOobject*>(&torque),
           static_cast<regIOobject*>(&Q)})
     {
-        o->write();
+        writeOrStop(time, o->objectPath(), [&]() { return o->write(); });
     }
     writeContactFields(c, sys, kept);
 
@@ -148,7 +150,7 @@ void Foam::cloudIO::writeParticles
         )
     );
     marker.add("nParticles", returnReduce(np, sumOp<label>()));
-    marker.regIOobject::write();
+    writeOrStop(time, marker.objectPath(), [&]() { return marker.regIOobject::write(); });
 }
 
 
@@ -265,12 +267,13 @@ void Foam::cloudIO::writeContactFields
         vn0[k].append(r.state.vn0);
     }
     const fullPrecision digits;
-    kind.write();
-    other.write();
-    tri.write();
-    shear.write();
-    roll.write();
-    vn0.write();
+    for (const regIOobject* o :
+         {static_cast<regIOobject*>(&kind), static_cast<regIOobject*>(&other),
+          static_cast<regIOobject*>(&tri), static_cast<regIOobject*>(&shear),
+          static_cast<regIOobject*>(&roll), static_cast<regIOobject*>(&vn0)})
+    {
+        writeOrStop(c.time(), o->objectPath(), [&]() { return o->write(); });
+    }
 }
 
 

@@ -17,6 +17,8 @@ Description
           of particles that do not exist
       a restart list (U, omega, d, T, id, f, torque, Q, position) whose
           length is not the number of positions
+      a restart's alpha or dragSource on some ranks but not all, or an
+          alpha outside (0, 1]
 
     Each stops with a FatalError naming the time, the files and what to do.
     A restart from ASCII output with writePrecision below 17 is warned about:
@@ -26,6 +28,7 @@ Description
 #define restartChecks_H
 
 #include "fvMesh.H"
+#include "volFields.H"
 
 namespace Foam
 {
@@ -42,11 +45,19 @@ inline void requireLength
 {
     if (l.size() != n)
     {
-        FatalErrorInFunction
-            << "restart from " << cloudDir << ": " << name << " holds " << l.size()
-            << " entries but the positions hold " << n << " particles" << nl
-            << "    (" << (cloudDir/name) << " truncated, or written by another run?)"
-            << nl << exit(FatalError);
+        OSstream& os = FatalErrorInFunction;
+        os  << "restart from " << cloudDir << ": " << name << " holds " << l.size()
+            << " entries but the positions hold " << n << " particles" << nl;
+        if (n == 0)
+        {
+            os  << "    (no particle was read from " << (cloudDir/"positions").c_str()
+                << ": is that file missing?)" << nl;
+        }
+        else
+        {
+            os  << "    (" << (cloudDir/name) << " truncated, or written by another run?)" << nl;
+        }
+        os  << exit(FatalError);
     }
 }
 
@@ -65,6 +76,13 @@ void warnInexactRestart(const fvMesh& mesh);
 
 //- A fresh start: no alpha or dragSource at the start time
 void refuseCouplingFields(const fvMesh& mesh);
+
+//- A restart field (alpha, dragSource) found on some ranks only (here: on this one) stops
+//  every rank, naming those without it
+void requireOnEveryRank(const IOobject& io, bool here);
+
+//- A restart's fluid fraction as read: every cell value in (0, 1]
+void requireFluidFraction(const volScalarField& alpha);
 
 } // namespace restartChecks
 } // namespace Foam

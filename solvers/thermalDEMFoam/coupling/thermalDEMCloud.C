@@ -60,6 +60,19 @@ bool hasProperties(const Foam::fvMesh& mesh)
     return false;
 }
 
+
+// The file's name on the dictionary and its sub-dictionaries ("<file>.particles"), which
+// errors print: in parallel the master reads the file and sends it to the other ranks, whose
+// sub-dictionaries are then named after the stream ("IOstream.particles")
+void nameAfterFile(Foam::dictionary& dict, const Foam::fileName& name)
+{
+    dict.name() = name;
+    for (Foam::entry& e : dict)
+    {
+        if (e.isDict()) nameAfterFile(e.dict(), Foam::fileName(name + "." + e.keyword()));
+    }
+}
+
 } // namespace
 
 
@@ -126,6 +139,7 @@ Foam::thermalDEMCloud::thermalDEMCloud
             )
         )
     );
+    nameAfterFile(dict_(), mesh_.time().globalPath()/mesh_.time().constant()/dict_->name());
     // Every input error the library finds while the cloud is set up (a model coefficient out
     // of range, a particle or material value it cannot take) stops here, naming the file
     try
@@ -171,7 +185,7 @@ Foam::thermalDEMCloud::thermalDEMCloud
 
         // A restart continues the coupling where it stopped: the fluid fraction the last step
         // used (the old time of the next) and the drag impulses it deposited
-        cloudIO::readIfPresent(alpha_);
+        if (cloudIO::readIfPresent(alpha_)) restartChecks::requireFluidFraction(alpha_);
         cloudIO::readIfPresent(Fd_);
     }
     catch (const std::exception& err)
@@ -189,7 +203,11 @@ void Foam::thermalDEMCloud::buildSystem()
     thermalDEM::DEMSettings s = settings_.dem;
     s.log = [](const std::string& line) { Info<< "thermalDEM: " << line.c_str() << nl; };
     // ghosts follow their owners every sub-step (nothing to do on one rank)
-    s.afterDrift = [this]() { halo_->refresh(); };
+    s.afterDrift = [this]()
+    {
+        fault_.check(mesh_.time().value());
+        halo_->refresh();
+    };
 
     try
     {
@@ -411,9 +429,51 @@ std::vector<thermalDEM::Vec3> Foam::thermalDEMCloud::moveParticles(scalar dt)
 }
 
 
+template<class Phase>
+void Foam::thermalDEMCloud::guarded(const char* phase, Phase&& run)
+{
+    try
+    {
+        run();
+    }
+    catch (const std::exception& err)
+    {
+        const std::string what = err.what();
+        const word t = mesh_.time().timeName();
+        if (Pstream::parRun())
+        {
+            FatalErrorIn(phase)
+                << "the library stopped the step to t = " << t << " on rank "
+                << Pstream::myProcNo() << ": " << what.c_str() << nl
+                << "    The ranks cannot write together after an error on one of them"
+                << " (the others wait in an exchange): the last written time holds the state."
+                << nl << exit(FatalError);
+        }
+        stop_.request(phase, [=](Ostream& os)
+        {
+            os  << "the library stopped the step to t = " << t << ": " << what.c_str() << nl
+                << "    The particles are written as the error left them. ";
+        });
+    }
+}
+
+
 void Foam::thermalDEMCloud::prepare(scalar dt)
 {
     if (!active_) return;
+    guarded("thermalDEMCloud::prepare", [&]() { prepareStep(dt); });
+}
+
+
+void Foam::thermalDEMCloud::evolve(scalar dt)
+{
+    if (!active_) return;
+    guarded("thermalDEMCloud::evolve", [&]() { evolveStep(dt); });
+}
+
+
+void Foam::thermalDEMCloud::prepareStep(scalar dt)
+{
     // keep the fluid fraction of the last step as the old time of this one (d(alpha)/dt)
     alpha_.oldTime();
     locate();
@@ -429,9 +489,8 @@ void Foam::thermalDEMCloud::prepare(scalar dt)
 }
 
 
-void Foam::thermalDEMCloud::evolve(scalar dt)
+void Foam::thermalDEMCloud::evolveStep(scalar dt)
 {
-    if (!active_) return;
     checkSubSteps(dt);
     if (stop_.requested()) return;
 
