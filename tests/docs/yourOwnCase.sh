@@ -31,8 +31,9 @@ for line in lines:
 if cur is not None:
     blocks.append(cur)
 text = '\n'.join('\n'.join(b).rstrip() for b in blocks) + '\n'
-text = text.replace('source /path/to/thermalDEMFoam/etc/bashrc', 'source %s/etc/bashrc' % project)
+# the page's /tmp first, so that a project that itself lives under /tmp keeps its path
 text = text.replace('/tmp/', work + '/')
+text = text.replace('source /path/to/thermalDEMFoam/etc/bashrc', 'source %s/etc/bashrc' % project)
 text = re.sub(r'^paraview (\S+)$',
               r'if command -v pvpython > /dev/null; then pvpython "$PARAVIEW_CHECK" \1; '
               r'else echo "no pvpython: the .foam file not opened"; fi', text, flags=re.M)
