@@ -54,6 +54,18 @@ struct particleCouplingValues
         keepOne(cell); keepOne(eps); keepOne(h); keepOne(Re); keepOne(G);
     }
 
+    //- After the DEM took these owned particles out (System::removeOwned; n owned before):
+    //  the same here, the others kept in their order
+    void remove(const std::vector<std::size_t>& leaving, std::size_t n)
+    {
+        if (leaving.empty()) return;
+        std::vector<char> isLeaving(n, 0);
+        for (std::size_t i : leaving) isLeaving[i] = 1;
+        std::vector<std::size_t> stay;
+        for (std::size_t i = 0; i < n; ++i) if (!isLeaving[i]) stay.push_back(i);
+        keep(stay, n, stay.size());
+    }
+
     void append(const one& v)
     {
         cell.push_back(v.cell);

@@ -75,11 +75,7 @@ Foam::particleEscape::carriedOut Foam::particleEscape::run
     }
     if (!leaving.empty())
     {
-        std::vector<char> isLeaving(n, 0);
-        for (std::size_t i : leaving) isLeaving[i] = 1;
-        std::vector<std::size_t> stay;
-        for (std::size_t i = 0; i < n; ++i) if (!isLeaving[i]) stay.push_back(i);
-        values.keep(stay, n, stay.size());
+        values.remove(leaving, n);
         sys.removeOwned(leaving);
     }
     reduce(out.n, sumOp<label>());
