@@ -13,7 +13,20 @@ Foam::particleEscape::particleEscape
     mesh_(mesh),
     locator_(locator)
 {
-    const wordRes names(dict.lookupOrDefault<wordRes>("escapePatches", wordRes()));
+    // a list of names or patterns; one name without parentheses is taken as a list of one
+    wordRes names;
+    if (const entry* e = dict.findEntry("escapePatches", keyType::LITERAL))
+    {
+        ITstream& is = e->stream();
+        if (is.size() == 1 && is[0].isStringType())
+        {
+            names = wordRes(1, wordRe(is[0].stringToken(), wordRe::DETECT));
+        }
+        else
+        {
+            names = dict.get<wordRes>("escapePatches");
+        }
+    }
     if (names.empty()) return;
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
     const labelList ids = pbm.patchSet(names).sortedToc();

@@ -8,7 +8,8 @@
 #              restart to 0.3 s: every particle file at 0.3 s identical (17 digits)
 #   refused    escapePatches removed: the run stops when the first particle is out of the
 #              mesh, naming escapePatches, with its state written; escapePatches naming no
-#              patch, or a DEM wall, stops before the first step naming the patches
+#              patch, or a DEM wall, stops before the first step naming the patches; one
+#              name without parentheses (escapePatches outlet;) is taken as a list of one
 #   run.sh <workdir> serial|parallel|restart|refused
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -72,6 +73,14 @@ refused)
     rc=0; thermalDEMFoam > log.noPatch 2>&1 || rc=$?
     check log.noPatch $rc "escapePatches" "outlett" "names no patch" "outlet"
     grep -q "^Time = " log.noPatch && { echo "FAIL: log.noPatch: a step was taken"; status=1; }
+    cp props.orig $props
+    sed -i 's/^escapePatches .*/escapePatches   outlet;/' $props
+    sed -i 's/^endTime .*/endTime         0.002;/' system/controlDict
+    rc=0; thermalDEMFoam > log.oneName 2>&1 || rc=$?
+    if [ $rc = 0 ] && grep -q "particles leave through patch outlet" log.oneName; then
+        echo "log.oneName: one name without parentheses taken as (outlet)"
+    else echo "FAIL: log.oneName: escapePatches outlet; not taken (exit $rc)"; status=1; fi
+    rm -rf 0.00[0-9]*
     cp props.orig $props
     sed -i 's/^escapePatches .*/escapePatches   (inlet);/' $props
     rc=0; thermalDEMFoam > log.wall 2>&1 || rc=$?
