@@ -175,7 +175,7 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::cloudIO::readRestartState
     const objectRegistry& c,
     const fileName& cloudDir,
     const word& cloudName,
-    label n
+    const labelUList& ids
 )
 {
     const Time& time = c.time();
@@ -192,7 +192,7 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::cloudIO::readRestartState
     s->Q = scalarIOField(read("Q"));
     if (isFile(cloudDir/"contactKind"))
     {
-        s->history = readContactFields(c, cloudDir, n);
+        s->history = readContactFields(c, cloudDir, ids);
     }
     else if (isFile(legacy) || isFile(legacyGlobal))
     {
@@ -281,20 +281,19 @@ std::vector<thermalDEM::System::ContactRecord> Foam::cloudIO::readContactFields
 (
     const objectRegistry& c,
     const fileName& cloudDir,
-    label n
+    const labelUList& id
 )
 {
     auto read = [&](const word& name)
     {
         return IOobject(name, c.time().timeName(), c, IOobject::MUST_READ, IOobject::NO_WRITE);
     };
-    const labelIOField id(read("id"));
+    const label n = id.size();
     // either class: ours (compact), or reconstructPar's ASCII output (IOField<Field<T>>)
     const labelFieldCompactIOField kind(read("contactKind")), other(read("contactOther")),
         tri(read("contactTri"));
     const vectorFieldCompactIOField shear(read("contactShear")), roll(read("contactRoll"));
     const scalarFieldCompactIOField vn0(read("contactVn0"));
-    restartChecks::requireLength(id, "id", n, cloudDir);
     restartChecks::requireLength(kind, "contactKind", n, cloudDir);
     restartChecks::requireLength(other, "contactOther", n, cloudDir);
     restartChecks::requireLength(tri, "contactTri", n, cloudDir);

@@ -57,9 +57,9 @@ void writeParticles
 label writtenParticles(const fvMesh& mesh, const word& cloudName);
 
 //- The restart state of the cloud registry c (read from its time), in cloudDir, for the
-//  n particles of its positions
+//  particles of these ids (read already, one per position)
 autoPtr<restartState> readRestartState(const objectRegistry& c, const fileName& cloudDir,
-                                       const word& cloudName, label n);
+                                       const word& cloudName, const labelUList& ids);
 
 //- Put the restart state into the initialised system (its owned particles in the order read)
 void restore(const restartState& state, thermalDEM::System& sys);
@@ -68,10 +68,11 @@ void restore(const restartState& state, thermalDEM::System& sys);
 void writeContactFields(const objectRegistry& c, const thermalDEM::System& sys,
                         const std::vector<std::size_t>& kept);
 
-//- The contact records read from the contact-history fields in cloudDir
+//- The contact records read from the contact-history fields in cloudDir, for the particles
+//  of these ids
 std::vector<thermalDEM::System::ContactRecord> readContactFields(const objectRegistry& c,
                                                                 const fileName& cloudDir,
-                                                                label n);
+                                                                const labelUList& ids);
 
 //- The contact records of the one-file format written before the contact fields
 std::vector<thermalDEM::System::ContactRecord> readContactHistory(const fileName& file);

@@ -71,7 +71,7 @@ Foam::particleEscape::carriedOut Foam::particleEscape::run
     const std::size_t n = P.nOwned;
     const vectorField& Cf = mesh_.faceCentres();
     const vectorField& Sf = mesh_.faceAreas();
-    for (std::size_t i = 0; i < n && !faces_.empty(); ++i)
+    for (std::size_t i = 0; i < n; ++i)
     {
         const auto it = faces_.find(i < values.cell.size() ? values.cell[i] : -1);
         if (it == faces_.end()) continue;

@@ -113,7 +113,8 @@ particleSet readCloud
     {
         s.x = vectorIOField(read("position"));
         restartChecks::requireLength(s.x, "position", c.size(), cloudDir);
-        restart = cloudIO::readRestartState(c, cloudDir, cloudName, c.size());
+        restartChecks::requireLength(s.id, "id", c.size(), cloudDir);
+        restart = cloudIO::readRestartState(c, cloudDir, cloudName, s.id);
     }
     const label n = s.x.size();
     restartChecks::requireLength(s.v, "U", n, cloudDir);
