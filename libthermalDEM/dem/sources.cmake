@@ -14,6 +14,7 @@ list(APPEND THERMALDEM_SOURCES
     dem/particleTransfer.cpp
     dem/particles.cpp
     dem/releaseCheck.cpp
+    dem/sizeDistribution.cpp
     dem/stability.cpp
     dem/system.cpp
     dem/wallContacts.cpp

@@ -118,15 +118,47 @@ StabilityReport assessStability(const Particles& p, const MaterialTable& mats,
             r.contactSteps = steps;
         }
     };
+    // The contact time of a pair, t_c ~ (m*^2/(R* E*^2 v))^(1/5), taken over the particles of
+    // two materials: along either radius (mass following it) ln(m*^2/R*) rises and then at most
+    // falls, so its smallest value over [r_min, r_max] x [r_min, r_max] is at a corner. Each
+    // material's smallest and largest particle are enough; a wall pair's m^2/R rises with R, so
+    // its smallest particle is. A bed of one size and material gives its one pair (m/2, R/2).
+    struct Extremes { double rLo = inf, mLo = 0, rHi = 0, mHi = 0; };
+    std::vector<Extremes> ext(mats.size());
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        Extremes& e = ext[p.material[i]];
+        if (p.radius[i] < e.rLo) { e.rLo = p.radius[i]; e.mLo = p.mass[i]; }
+        if (p.radius[i] > e.rHi) { e.rHi = p.radius[i]; e.mHi = p.mass[i]; }
+    }
+    auto pairOf = [&](const PairKernel& k, double m1, double r1, double m2, double r2)
+    {
+        if (m1 == m2 && r1 == r2) contact(k, 0.5 * m1, 0.5 * r1);
+        else contact(k, effectiveMass(m1, m2), effectiveRadius(r1, r2));
+    };
+    for (std::size_t a = 0; a < ext.size(); ++a)
+    {
+        const Extremes& ea = ext[a];
+        if (!(ea.rHi > 0)) continue;                    // no particle of this material
+        for (std::size_t b = a; b < ext.size(); ++b)
+        {
+            const Extremes& eb = ext[b];
+            if (!(eb.rHi > 0)) continue;
+            const PairKernel& k = table.pair(int(a), int(b));
+            pairOf(k, ea.mLo, ea.rLo, eb.mLo, eb.rLo);
+            pairOf(k, ea.mLo, ea.rLo, eb.mHi, eb.rHi);
+            pairOf(k, ea.mHi, ea.rHi, eb.mLo, eb.rLo);
+            pairOf(k, ea.mHi, ea.rHi, eb.mHi, eb.rHi);
+        }
+        for (std::size_t w = 0; w < nPlanes; ++w) contact(table.plane(w, int(a)), ea.mLo, ea.rLo);
+        for (std::size_t w = 0; w < nMeshes; ++w) contact(table.mesh(w, int(a)), ea.mLo, ea.rLo);
+    }
     for (std::size_t i = 0; i < n; ++i)
     {
         const int a = p.material[i];
         const Material& m = mats[a];
         const double R = p.radius[i], mass = p.mass[i];
         r.rayleigh = std::min(r.rayleigh, rayleighTimeStep(R, m.rho, m.E, m.nu));
-        contact(table.pair(a, a), 0.5 * mass, 0.5 * R);
-        for (std::size_t w = 0; w < nPlanes; ++w) contact(table.plane(w, a), mass, R);
-        for (std::size_t w = 0; w < nMeshes; ++w) contact(table.mesh(w, a), mass, R);
         const double mc = 1 / p.invHeatCapacity[i];
         if (s.conduction && sumH[i] > 0)
             r.thermalConduction = std::min(r.thermalConduction, mc / sumH[i]);

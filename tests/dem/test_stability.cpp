@@ -225,3 +225,40 @@ TEST(Stability, advisedStepNeverAboveTheRefusal)
     EXPECT_NEAR(r.dtLimit * 100 / r.contactDuration, 1, 1e-12);
     EXPECT_EQ(r.bound, "contact");
 }
+
+// Two materials and two sizes: a small soft sphere striking a large stiff one has a shorter
+// contact than either material's own pair (E* of the pair nearly twice the soft one's, m* the
+// small sphere's whole mass), so the advisor must take the cross pair. Its contact time is
+// checked against the collision itself, run at 1/2000 of it: the measured duration of an
+// elastic Hertz impact equals the analytic t_c to the step (Johnson 1985, Contact Mechanics,
+// sec. 11.4), so the advisor's figure may not exceed it by more than 1 %. Taking only the
+// self pairs, as for one material, gave 11 % more (7.07e-5 s against 6.39e-5 s).
+TEST(Stability, crossMaterialPairOfUnequalSpheresBindsTheContactTime)
+{
+    MaterialTable mats;
+    mats.add(material("soft", 1e7, 0.3, 1000));
+    mats.add(material("stiff", 1e9, 0.3, 8000));
+    auto build = [&](double dt)
+    {
+        DEMSettings s = quietSettings(dt);
+        s.maxImpactSpeed = 1.0;
+        System sys(mats, s);
+        ParticleInit small, large;
+        small.radius = 0.5e-3;
+        large.radius = 4e-3;
+        large.material = 1;
+        small.x = {-(0.5e-3 + 1e-7), 0, 0};
+        large.x = {4e-3, 0, 0};
+        small.v = {1.0, 0, 0};
+        sys.addParticle(small);
+        sys.addParticle(large);
+        return sys;
+    };
+    System probe = build(1e-12);
+    probe.initialise();
+    const double advised = probe.stability().contactDuration;
+    System run = build(advised / 2000);
+    const double measured = runImpact(run).duration;
+    EXPECT_LT(advised, measured * 1.01);
+    EXPECT_GT(advised, measured * 0.95);     // and not far below it (the bound is the pair's)
+}
