@@ -28,6 +28,7 @@ ParticleInit initOf(const Particles& p, std::size_t i)
     q.radius = p.radius[i];
     q.T = p.T[i];
     q.material = p.material[i];
+    q.kind = p.kind[i];
     return q;
 }
 

@@ -17,7 +17,7 @@ void forEachField(P& p, F f)
     f(p.x); f(p.v); f(p.omega); f(p.f); f(p.torque); f(p.fExt); f(p.uFluid); f(p.fluidImpulse);
     f(p.T); f(p.Q); f(p.radius); f(p.mass); f(p.invMass); f(p.invInertia); f(p.invHeatCapacity);
     f(p.qExt); f(p.beta); f(p.hS); f(p.TFluid); f(p.fluidHeat);
-    f(p.material); f(p.gid);
+    f(p.material); f(p.kind); f(p.gid);
 }
 }
 
@@ -44,6 +44,7 @@ void Particles::add(const ParticleInit& q, double rho, double cp, bool ghost)
     invInertia[n] = 1 / (0.4 * m * q.radius * q.radius);    // solid sphere, seed eq. 6
     invHeatCapacity[n] = 1 / (m * cp);
     material[n] = q.material;
+    kind[n] = q.kind;
     gid[n] = q.gid;
     if (!ghost)
     {

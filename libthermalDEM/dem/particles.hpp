@@ -35,6 +35,7 @@ struct ParticleInit
     double radius = 0;          // [m]
     double T = 293.15;          // [K]
     int material = 0;
+    int kind = 0;               // the caller's label (e.g. a particle kind); never read here
 };
 
 struct Particles
@@ -49,6 +50,7 @@ struct Particles
     std::vector<double> radius, mass;   // [m], [kg]
     std::vector<double> invMass, invInertia, invHeatCapacity;   // 1/m, 1/I, 1/(m c_p)
     std::vector<int> material;
+    std::vector<int> kind;              // the caller's label, carried along (ParticleInit::kind)
     std::vector<std::int64_t> gid;
     // Coupling hooks (see above)
     std::vector<Vec3> fExt, uFluid, fluidImpulse;

@@ -24,7 +24,7 @@ thermalDEM_add_case_test(pimpleEquivalence.parallel PROCS 2
     COMMAND ${PROJECT_SOURCE_DIR}/tutorials/cavity/pimpleEquivalence parallel ${work}/pimpleEquivalence.parallel)
 
 # runCase.sh copies tests/cases/<case>, meshes it, runs thermalDEMFoam and the case's check.py
-foreach(case settlingParticle ergunBed heatingBed fillAndSettle)
+foreach(case settlingParticle twoKinds ergunBed heatingBed fillAndSettle)
     thermalDEM_add_case_test(${case} COMMAND ${cases}/runCase.sh ${case} ${work}/${case})
 endforeach()
 

@@ -9,6 +9,7 @@
 #include "thermalDEM/dem/conduction.hpp"
 #include "thermalDEM/dem/integrator.hpp"
 #include "thermalDEM/dem/settings.hpp"
+#include "thermalDEM/dem/sizeDistribution.hpp"
 #include "thermalDEM/exchange/cellVoidFraction.hpp"
 #include "thermalDEM/exchange/convection.hpp"
 #include "thermalDEM/exchange/drag.hpp"
@@ -46,6 +47,7 @@ int main()
     list("particleVoidFraction", particleVoidFractions());
     list("conductionCorrection", conductionCorrections());
     list("temperatureIntegrator", temperatureIntegrators());
+    list("sizeDistribution", sizeDistributions());
     std::cout << "default convectionModel " << defaultConvectionModel << '\n';
     std::cout << "default maxInitialOverlap " << str(DEMSettings().maxInitialOverlap) << '\n';
     return 0;

@@ -78,6 +78,7 @@ void Foam::cloudIO::writeParticles
 (
     const fvMesh& mesh,
     const word& cloudName,
+    const wordList& kindNames,
     const thermalDEM::System& sys,
     const std::vector<long>& cell
 )
@@ -111,7 +112,7 @@ void Foam::cloudIO::writeParticles
     const label np = label(kept.size());
     vectorIOField U(io("U"), np), omega(io("omega"), np);
     scalarIOField d(io("d"), np), T(io("T"), np);
-    labelIOField id(io("id"), np);
+    labelIOField id(io("id"), np), kind(io("kind"), np);
     vectorIOField x(io("position"), np), f(io("f"), np), torque(io("torque"), np);
     scalarIOField Q(io("Q"), np);
     for (label k = 0; k < np; ++k)
@@ -122,6 +123,7 @@ void Foam::cloudIO::writeParticles
         d[k] = 2*P.radius[i];
         T[k] = P.T[i];
         id[k] = label(P.gid[i]);
+        kind[k] = P.kind[i];
         x[k] = toVector(P.x[i]);
         f[k] = toVector(P.f[i]);
         torque[k] = toVector(P.torque[i]);
@@ -132,7 +134,8 @@ void Foam::cloudIO::writeParticles
     for (const regIOobject* o :
          {static_cast<regIOobject*>(&U), static_cast<regIOobject*>(&omega),
           static_cast<regIOobject*>(&d), static_cast<regIOobject*>(&T),
-          static_cast<regIOobject*>(&id), static_cast<regIOobject*>(&x),
+          static_cast<regIOobject*>(&id), static_cast<regIOobject*>(&kind),
+          static_cast<regIOobject*>(&x),
           static_cast<regIOobject*>(&f), static_cast<regIOobject*>(&torque),
           static_cast<regIOobject*>(&Q)})
     {
@@ -150,6 +153,7 @@ void Foam::cloudIO::writeParticles
         )
     );
     marker.add("nParticles", returnReduce(np, sumOp<label>()));
+    marker.add("kinds", kindNames);
     writeOrStop(time, marker.objectPath(), [&]() { return marker.regIOobject::write(); });
 }
 
@@ -167,6 +171,23 @@ Foam::label Foam::cloudIO::writtenParticles(const fvMesh& mesh, const word& clou
         n = IOdictionary(io).get<label>("nParticles");
     }
     return returnReduce(n, maxOp<label>());
+}
+
+
+Foam::wordList Foam::cloudIO::writtenKinds(const fvMesh& mesh, const word& cloudName)
+{
+    IOobject io
+    (
+        cloudName, mesh.time().timeName(), "uniform", mesh,
+        IOobject::MUST_READ, IOobject::NO_WRITE, false
+    );
+    wordList names;
+    if (io.typeHeaderOk<IOdictionary>(true))
+    {
+        IOdictionary(io).readIfPresent("kinds", names);
+    }
+    Pstream::scatter(names);
+    return names;
 }
 
 

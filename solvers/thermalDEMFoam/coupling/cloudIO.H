@@ -48,6 +48,7 @@ void writeParticles
 (
     const fvMesh& mesh,
     const word& cloudName,
+    const wordList& kindNames,
     const thermalDEM::System& sys,
     const std::vector<long>& cell
 );
@@ -55,6 +56,10 @@ void writeParticles
 //- The number of particles of all ranks written at the start time (<time>/uniform/
 //  <cloudName>), -1 when no rank has that record
 label writtenParticles(const fvMesh& mesh, const word& cloudName);
+
+//- The names of the particle kinds the cloud at the start time was written with (the same
+//  record), empty when it was written before kinds were kept
+wordList writtenKinds(const fvMesh& mesh, const word& cloudName);
 
 //- The restart state of the cloud registry c (read from its time), in cloudDir, for the
 //  particles of these ids (read already, one per position)

@@ -2,6 +2,8 @@
 #include "vectorConversion.H"
 #include "propertiesKeywords.H"
 
+#include "thermalDEM/dem/sizeDistribution.hpp"
+
 #include <sstream>
 
 namespace
@@ -97,9 +99,43 @@ void checkAllKeywords(const dictionary& d)
     add(temperatureIntegrators().toc());
     checkKeywords(d, propertiesKeywords::topLevel(), coeffs);
 
+    // particles {}: one kind's keywords, or one sub-dictionary per kind (and frozen)
+    wordList sizeCoeffs;
+    for (const std::string& n : thermalDEM::sizeDistributions().toc())
+    {
+        sizeCoeffs.append(word(n + "Coeffs"));
+    }
+    auto checkKind = [&](const dictionary& kd)
+    {
+        checkKeywords(kd, propertiesKeywords::particles(), sizeCoeffs);
+        if (kd.found("fill")) checkKeywords(kd.subDict("fill"), propertiesKeywords::fill());
+    };
     const dictionary& pd = d.subDict("particles");
-    checkKeywords(pd, propertiesKeywords::particles());
-    if (pd.found("fill")) checkKeywords(pd.subDict("fill"), propertiesKeywords::fill());
+    if (pd.found("material"))
+    {
+        checkKind(pd);
+    }
+    else
+    {
+        for (const entry& e : pd)
+        {
+            if (e.isDict()) checkKind(e.dict());
+            else if (e.keyword() != "frozen")
+            {
+                FatalIOErrorInFunction(pd)
+                    << "particles entry " << e.keyword() << " is neither a kind's"
+                    << " sub-dictionary nor frozen; expected the keywords of one kind"
+                    << " (material, d, T, fill ...) or { <kind> { material ...; } ... }" << nl
+                    << exit(FatalIOError);
+            }
+            if (e.isDict() && e.dict().found("frozen"))
+            {
+                FatalIOErrorInFunction(e.dict())
+                    << "frozen is given in the kind " << e.keyword() << "; it is of all the"
+                    << " particles: write it in particles {} itself" << nl << exit(FatalIOError);
+            }
+        }
+    }
     const dictionary& wd = d.subDict("walls");
     for (const entry& e : wd)
     {

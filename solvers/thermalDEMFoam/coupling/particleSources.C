@@ -16,57 +16,33 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <sstream>
 
 namespace
 {
 
 using namespace Foam;
 
-// A value of particles {} that the particles divide by or take as a temperature: finite, > 0
-scalar positive(const dictionary& pd, keywordReader& r, const word& key, const char* unit)
-{
-    const scalar v = r.get<scalar>(key);
-    if (!(std::isfinite(v) && v > 0))
-    {
-        FatalIOErrorInFunction(pd)
-            << "particles " << key << " " << v << " is not valid; expected a finite value > 0 "
-            << unit << nl << exit(FatalIOError);
-    }
-    return v;
-}
-
-
-// The particles' temperature: > 0 and at most thermalDEM::maxTemperature (a larger value is
-// a typing error; no solid is known that hot)
-scalar temperature(const dictionary& pd, keywordReader& r)
-{
-    const scalar T = positive(pd, r, "T", "[K]");
-    if (T > thermalDEM::maxTemperature)
-    {
-        FatalIOErrorInFunction(pd)
-            << "particles T " << T << " is not valid; expected a finite value > 0 [K] and at"
-            << " most " << thermalDEM::maxTemperature << " K" << nl
-            << "    (no solid is known to stay solid above about 4200 K, the highest melting"
-            << " points, of refractory carbides)" << nl << exit(FatalIOError);
-    }
-    return T;
-}
-
-
 // The initial state of the particles, one entry each
 struct particleSet
 {
     vectorField x, v, omega;
     scalarField d, T;
-    labelList id;
+    labelList id, kind;
 
-    // at rest, all of diameter d0 and temperature T0
-    void uniform(scalar d0, scalar T0)
+    // at rest, of kind k (number kindIndex) at its temperature; d already set
+    void atRest(const particleKind& k, label kindIndex)
     {
         v.setSize(x.size(), Zero);
         omega.setSize(x.size(), Zero);
-        d.setSize(x.size(), d0);
-        T.setSize(x.size(), T0);
+        T.setSize(x.size(), k.T);
+        kind.setSize(x.size(), kindIndex);
+    }
+
+    void append(const particleSet& o)
+    {
+        x.append(o.x); v.append(o.v); omega.append(o.omega);
+        d.append(o.d); T.append(o.T); id.append(o.id); kind.append(o.kind);
     }
 };
 
@@ -79,6 +55,7 @@ particleSet readCloud
     const word& cloudName,
     const fileName& cloudDir,
     bool ours,
+    const List<particleKind>& kinds,
     autoPtr<cloudIO::restartState>& restart
 )
 {
@@ -100,6 +77,22 @@ particleSet readCloud
     s.d = scalarIOField(read("d"));
     s.T = scalarIOField(read("T"));
     s.id = labelIOField(read("id"));
+    if (isFile(cloudDir/"kind"))
+    {
+        s.kind = labelIOField(read("kind"));
+    }
+    else if (kinds.size() == 1)
+    {
+        s.kind.setSize(s.id.size(), 0);     // written before kinds: all of the one kind
+    }
+    else
+    {
+        FatalErrorInFunction
+            << "restart from " << cloudDir << ": the cloud has no kind field, but particles {}"
+            << " has " << kinds.size() << " kinds " << kindNames(kinds) << nl
+            << "    A cloud written without kinds restarts with one kind only" << nl
+            << exit(FatalError);
+    }
     // exact state beyond OpenFOAM's barycentric positions, when written by us
     if (ours && s.x.size() && !isFile(cloudDir/"position"))
     {
@@ -122,6 +115,17 @@ particleSet readCloud
     restartChecks::requireLength(s.d, "d", n, cloudDir);
     restartChecks::requireLength(s.T, "T", n, cloudDir);
     restartChecks::requireLength(s.id, "id", n, cloudDir);
+    restartChecks::requireLength(s.kind, "kind", n, cloudDir);
+    forAll(s.kind, i)
+    {
+        if (s.kind[i] < 0 || s.kind[i] >= kinds.size())
+        {
+            FatalErrorInFunction
+                << "restart from " << cloudDir << ": particle " << s.id[i] << " has kind "
+                << s.kind[i] << ", but particles {} has the kinds 0.." << kinds.size() - 1
+                << " " << kindNames(kinds) << nl << exit(FatalError);
+        }
+    }
     if (restart.valid())
     {
         restartChecks::requireLength(restart->f, "f", n, cloudDir);
@@ -137,6 +141,7 @@ particleSet readCloud
 // (against the largest extent, so that a slab one particle thick is not refused)
 void requireSmallerThanMesh(const fvMesh& mesh, const dictionary& pd, scalar d)
 {
+    // (d: the kind's largest diameter)
     const scalar largest = cmptMax(mesh.bounds().span());
     if (d > largest)
     {
@@ -244,17 +249,17 @@ particleSet readPositionsFile
 // Random sequential addition of equal spheres saturates at a solid fraction of 0.3841 in
 // unbounded space (Torquato, Uche & Stillinger 2006), less in a box with walls: a fill
 // above it can never be placed, and would only be found so after 1000 tries a particle
-// (minutes for a million). Refused at once, against the whole box min..max.
-void requireFillable(const dictionary& fd, label n, scalar r)
+// (minutes for a million). Refused at once, against the whole box min..max. (Spheres of
+// several sizes pack denser; the bound stays the one of equal spheres.)
+void requireFillable(const dictionary& fd, label n, scalar solid, const std::string& sizes)
 {
     const scalar saturation = 0.3841;
     const vector span = fd.get<vector>("max") - fd.get<vector>("min");
     const scalar box = cmptProduct(span);
-    const scalar solid = n*4.0/3.0*constant::mathematical::pi*pow3(r);
     if (!(box > 0) || solid > saturation*box)
     {
         FatalIOErrorInFunction(fd)
-            << "fill number " << n << " of d " << 2*r << " in the box min "
+            << "fill number " << n << " of " << sizes.c_str() << " in the box min "
             << fd.get<vector>("min") << " max " << fd.get<vector>("max")
             << " is a solid fraction of " << (box > 0 ? solid/box : GREAT)
             << ": random filling cannot exceed " << saturation << " (its saturation)" << nl
@@ -264,39 +269,94 @@ void requireFillable(const dictionary& fd, label n, scalar r)
 }
 
 
-// Random sequential addition: uniform random centres in the box, kept when they overlap no
-// particle placed before and lie in the mesh. Deterministic for a given seed (its own 64-bit
+// The spheres placed so far by the fills of all kinds, on a grid of cells one largest
+// diameter wide (two spheres overlap only within neighbouring cells)
+struct placedSpheres
+{
+    scalar cell;
+    std::map<std::array<long, 3>, std::vector<label>> grid;
+    DynamicList<point> x;
+    DynamicList<scalar> r;
+
+    explicit placedSpheres(scalar dMax) : cell(dMax) {}
+
+    std::array<long, 3> key(const point& p) const
+    {
+        return
+        {
+            long(std::floor(p.x()/cell)), long(std::floor(p.y()/cell)), long(std::floor(p.z()/cell))
+        };
+    }
+
+    bool free(const point& p, scalar rp) const
+    {
+        const auto k = key(p);
+        for (long a = -1; a <= 1; ++a)
+        for (long b = -1; b <= 1; ++b)
+        for (long c = -1; c <= 1; ++c)
+        {
+            auto it = grid.find({k[0] + a, k[1] + b, k[2] + c});
+            if (it == grid.end()) continue;
+            for (label j : it->second)
+            {
+                if (magSqr(x[j] - p) < sqr(rp + r[j])) return false;
+            }
+        }
+        return true;
+    }
+
+    void add(const point& p, scalar rp)
+    {
+        grid[key(p)].push_back(x.size());
+        x.append(p);
+        r.append(rp);
+    }
+};
+
+
+// Random sequential addition of one kind: uniform random centres in the box, kept when they
+// overlap no sphere placed before (of any kind) and lie in the mesh. The kind's particle j
+// has the diameter kind.diameter(j). Deterministic for a given seed (its own 64-bit
 // generator, not the library's distributions, so every machine gets the same bed).
-vectorField fillRegion(const dictionary& fd, scalar r, const particleLocator& locator)
+particleSet fillRegion
+(
+    const dictionary& fd,
+    const particleKind& kind,
+    const particleLocator& locator,
+    placedSpheres& placedAll
+)
 {
     keywordReader kr(fd, propertiesKeywords::fill());
-    const vector lo = kr.get<vector>("min") + vector::uniform(r);
-    const vector hi = kr.get<vector>("max") - vector::uniform(r);
     const label n = kr.get<label>("number");
     const label seed = kr.get<label>("seed");
     Info<< "thermalDEM: particles.fill: " << kr.str().c_str() << nl;
-    requireFillable(fd, n, r);
     if (n < 1)
     {
         FatalIOErrorInFunction(fd)
             << "fill number " << n << " is not valid; expected a whole number >= 1" << nl
             << exit(FatalIOError);
     }
+    scalarField d(n);
+    scalar solid = 0;
+    forAll(d, j)
+    {
+        d[j] = kind.diameter(j);
+        solid += constant::mathematical::pi/6*pow3(d[j]);
+    }
+    std::ostringstream sizes;
+    if (kind.size.isFixed()) sizes << "d " << d[0];
+    else sizes << "d " << kind.size.smallest() << " to " << kind.size.largest();
+    requireFillable(fd, n, solid, sizes.str());
+    // centres at least the kind's largest radius inside the box
+    const scalar rBox = 0.5*kind.size.largest();
+    const vector lo = kr.get<vector>("min") + vector::uniform(rBox);
+    const vector hi = kr.get<vector>("max") - vector::uniform(rBox);
     std::uint64_t state = seed;
     auto uniform = [&state]()
     {
         state = state*6364136223846793005ULL + 1442695040888963407ULL;     // Knuth's MMIX LCG
         return double(state >> 11)*0x1.0p-53;
     };
-    const scalar cell = 2*r;
-    auto key = [&](const vector& p)
-    {
-        return std::array<long, 3>
-        {
-            long(std::floor(p.x()/cell)), long(std::floor(p.y()/cell)), long(std::floor(p.z()/cell))
-        };
-    };
-    std::map<std::array<long, 3>, std::vector<label>> grid;
     DynamicList<point> placed(n);
     const label maxTries = 1000*n;
     label tries = 0;
@@ -338,34 +398,26 @@ vectorField fillRegion(const dictionary& fd, scalar r, const particleLocator& lo
             lo.z() + (hi.z() - lo.z())*uniform()
         );
         const bool inside = par ? inMesh[next++] : true;
-        const auto k = key(p);
-        bool free = true;
-        for (long a = -1; a <= 1 && free; ++a)
-        for (long b = -1; b <= 1 && free; ++b)
-        for (long c = -1; c <= 1 && free; ++c)
-        {
-            auto it = grid.find({k[0] + a, k[1] + b, k[2] + c});
-            if (it == grid.end()) continue;
-            for (label j : it->second)
-            {
-                if (magSqr(placed[j] - p) < sqr(2*r)) { free = false; break; }
-            }
-        }
-        if (!free || !inside || (!par && locator.treeFindCell(p) < 0)) continue;
-        grid[k].push_back(placed.size());
+        const scalar rp = 0.5*d[placed.size()];
+        if (!placedAll.free(p, rp) || !inside || (!par && locator.treeFindCell(p) < 0)) continue;
+        placedAll.add(p, rp);
         placed.append(p);
     }
     if (placed.size() < n)
     {
         FatalIOErrorInFunction(fd)
             << "could place only " << placed.size() << " of number " << n
-            << " particles of d " << 2*r << " without overlap in the box min "
+            << " particles of " << sizes.str().c_str() << " without overlap in the box min "
             << fd.get<vector>("min") << " max " << fd.get<vector>("max") << nl
             << "    Random filling jams near a solid fraction of 0.3: use a larger box"
             << " and let the particles settle" << nl << exit(FatalIOError);
     }
     Info<< "thermalDEM: filled " << n << " particles at random into the box" << nl;
-    return vectorField(std::move(placed));
+    particleSet s;
+    s.x = vectorField(std::move(placed));
+    s.d = d;
+    s.id = identity(n);
+    return s;
 }
 
 
@@ -379,11 +431,11 @@ void keepLocal(particleSet& s, const particleLocator& locator)
     {
         if (locator.treeFindCell(s.x[i]) < 0) continue;
         s.x[k] = s.x[i]; s.v[k] = s.v[i]; s.omega[k] = s.omega[i];
-        s.d[k] = s.d[i]; s.T[k] = s.T[i]; s.id[k] = s.id[i];
+        s.d[k] = s.d[i]; s.T[k] = s.T[i]; s.id[k] = s.id[i]; s.kind[k] = s.kind[i];
         ++k;
     }
     s.x.setSize(k); s.v.setSize(k); s.omega.setSize(k);
-    s.d.setSize(k); s.T.setSize(k); s.id.setSize(k);
+    s.d.setSize(k); s.T.setSize(k); s.id.setSize(k); s.kind.setSize(k);
     const label nKept = returnReduce(k, sumOp<label>());
     if (nKept != nAll)
     {
@@ -394,30 +446,36 @@ void keepLocal(particleSet& s, const particleLocator& locator)
     }
 }
 
+
+// A restart must have the kinds the cloud was written with, by name and in order: the kind
+// field holds their numbers
+void requireWrittenKinds(const fvMesh& mesh, const word& cloudName, const List<particleKind>& kinds)
+{
+    const wordList written = cloudIO::writtenKinds(mesh, cloudName);
+    const wordList now = kindNames(kinds);
+    if (!written.empty() && written != now)
+    {
+        FatalErrorInFunction
+            << "restart at t = " << mesh.time().timeName() << ": the cloud " << cloudName
+            << " was written with the particle kinds " << written << ", but particles {} now"
+            << " has " << now << nl
+            << "    Keep the kinds' names and order of the run that wrote it (a kind may be"
+            << " added after them)" << nl << exit(FatalError);
+    }
+}
+
 } // namespace
 
 
 Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
 (
     const fvMesh& mesh,
-    const dictionary& dict,
+    const List<particleKind>& kinds,
     const word& cloudName,
     const particleLocator& locator,
     thermalDEM::System& sys
 )
 {
-    const dictionary& pd = dict.subDict("particles");
-    keywordReader r(pd, propertiesKeywords::particles());
-    const word matName = r.get<word>("material");
-    const int material = sys.materials().index(matName);
-    if (material < 0)
-    {
-        FatalIOErrorInFunction(pd)
-            << "unknown material " << matName << nl
-            << "    Valid materials are: " << dict.subDict("materials").sortedToc()
-            << nl << exit(FatalIOError);
-    }
-
     autoPtr<cloudIO::restartState> restart;
     particleSet s;
     const fileName cloudDir =
@@ -434,7 +492,8 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
     if (returnReduce(written, orOp<bool>()) || nWritten >= 0)
     {
         if (nWritten < 0) restartChecks::refuseUnfinishedWrite(mesh, cloudName);
-        s = readCloud(mesh, cloudName, cloudDir, nWritten >= 0, restart);
+        if (nWritten >= 0) requireWrittenKinds(mesh, cloudName, kinds);
+        s = readCloud(mesh, cloudName, cloudDir, nWritten >= 0, kinds, restart);
         restartChecks::requireAllRead(mesh, cloudName, s.x.size(), nWritten);
         restartChecks::warnInexactRestart(mesh);
     }
@@ -442,24 +501,43 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
     {
         restartChecks::refuseFreshStartAfterFirstTime(mesh, cloudName);
         restartChecks::refuseCouplingFields(mesh);
-        const scalar d = positive(pd, r, "d", "[m]"), T = temperature(pd, r);
-        requireSmallerThanMesh(mesh, pd, d);
-        if (pd.found("fill"))
+        // each kind in turn, ids numbered on from the kinds before it; the fills of all kinds
+        // place their spheres without overlapping one another
+        placedSpheres placed(largestDiameter(kinds));
+        label nBefore = 0;
+        forAll(kinds, k)
         {
-            s.x = fillRegion(pd.subDict("fill"), 0.5*d, locator);
-            s.id = identity(s.x.size());
-            s.uniform(d, T);
-            keepLocal(s, locator);
-        }
-        else
-        {
-            s = readPositionsFile(mesh, pd, locator);
-            s.uniform(d, T);
-            r.add("positionsFile", pd.get<word>("positionsFile"), true);
+            const particleKind& kind = kinds[k];
+            const dictionary& kd = *kind.dict;
+            requireSmallerThanMesh(mesh, kd, kind.size.largest());
+            particleSet ks;
+            label nAll = 0;
+            if (kd.found("fill"))
+            {
+                ks = fillRegion(kd.subDict("fill"), kind, locator, placed);
+                nAll = ks.x.size();
+                ks.atRest(kind, k);
+                keepLocal(ks, locator);
+            }
+            else
+            {
+                ks = readPositionsFile(mesh, kd, locator);
+                ks.d.setSize(ks.x.size());
+                forAll(ks.d, i) ks.d[i] = kind.diameter(ks.id[i]);
+                ks.atRest(kind, k);
+                nAll = returnReduce(ks.x.size(), sumOp<label>());
+            }
+            for (label& i : ks.id) i += nBefore;
+            nBefore += nAll;
+            s.append(ks);
+            std::string line = "thermalDEM: particles";
+            if (kinds.size() > 1) line += " " + kind.name;
+            line += ": " + kind.log;
+            if (kd.found("positionsFile")) line += ", positionsFile " + kd.get<word>("positionsFile");
+            Info<< line.c_str() << nl;
         }
     }
 
-    Info<< "thermalDEM: particles: " << r.str().c_str() << nl;
     for (label i = 0; i < s.x.size(); ++i)
     {
         thermalDEM::ParticleInit pi;
@@ -469,7 +547,8 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
         pi.omega = toVec3(s.omega[i]);
         pi.radius = 0.5*s.d[i];
         pi.T = s.T[i];
-        pi.material = material;
+        pi.kind = s.kind[i];
+        pi.material = kinds[s.kind[i]].material;
         sys.addParticle(pi);
     }
     return restart;

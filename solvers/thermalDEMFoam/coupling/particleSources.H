@@ -26,17 +26,18 @@ Description
 #define particleSources_H
 
 #include "cloudIO.H"
+#include "particleKinds.H"
 #include "particleLocator.H"
 
 namespace Foam
 {
 
-//- Add the particles of dict's particles {} (or of the restart) to sys; returns the restart
-//  state to apply after the system is initialised (null without a restart)
+//- Add the particles of the kinds of particles {} (or of the restart) to sys; returns the
+//  restart state to apply after the system is initialised (null without a restart)
 autoPtr<cloudIO::restartState> addParticles
 (
     const fvMesh& mesh,
-    const dictionary& dict,
+    const List<particleKind>& kinds,
     const word& cloudName,
     const particleLocator& locator,
     thermalDEM::System& sys

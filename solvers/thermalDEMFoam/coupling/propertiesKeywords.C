@@ -123,7 +123,10 @@ const Foam::keywordList& Foam::propertiesKeywords::particles()
         "particles",
         {
             {"material", "material name", "", "one of materials {}"},
-            {"d", "[m]", "", "diameter"},
+            {"d", "[m]", "-", "diameter (instead of sizeDistribution)"},
+            {"sizeDistribution", "model name", "-", "diameters by number (instead of d)"},
+            {"tableCoeffs", "dictionary", "-", "points ((d F) ...) of sizeDistribution table"},
+            {"seed", "[-]", "1", "seed of the diameters drawn from sizeDistribution"},
             {"T", "[K]", "", "initial temperature"},
             {"positionsFile", "file name", "-", "constant/<file>: the centres (a vectorField)"},
             {"fill", "dictionary", "-", "random filling of a box (instead of positionsFile)"},

@@ -47,6 +47,7 @@ void Foam::registeredCloud::writeObjects(objectRegistry& obr) const
     auto& d = createIOField<scalar>("d", n, obr);
     auto& T = createIOField<scalar>("T", n, obr);
     auto& id = createIOField<label>("id", n, obr);
+    auto& kind = createIOField<label>("kind", n, obr);
     for (label i = 0; i < n; ++i)
     {
         x[i] = toVector(P.x[i]);
@@ -55,6 +56,7 @@ void Foam::registeredCloud::writeObjects(objectRegistry& obr) const
         d[i] = 2*P.radius[i];
         T[i] = P.T[i];
         id[i] = label(P.gid[i]);
+        kind[i] = P.kind[i];
     }
 }
 

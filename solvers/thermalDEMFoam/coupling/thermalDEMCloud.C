@@ -219,8 +219,9 @@ void Foam::thermalDEMCloud::buildSystem()
         exchange_.reset(new fluidParticleExchange(fluid_, settings_.exchange, g_, T_ != nullptr));
 
         addDEMWalls(mesh_, d, *sys_);
+        kinds_ = readParticleKinds(d, *sys_);
         const autoPtr<cloudIO::restartState> restart =
-            addParticles(mesh_, d, settings_.cloudName, *locator_, *sys_);
+            addParticles(mesh_, kinds_, settings_.cloudName, *locator_, *sys_);
         halo_->setUp();
         migration_->setUp();
         halo_->exchange();
@@ -530,7 +531,7 @@ void Foam::thermalDEMCloud::evolveStep(scalar dt)
 void Foam::thermalDEMCloud::writeParticles() const
 {
     if (!active_) return;
-    cloudIO::writeParticles(mesh_, settings_.cloudName, *sys_, values_.cell);
+    cloudIO::writeParticles(mesh_, settings_.cloudName, kindNames(kinds_), *sys_, values_.cell);
 }
 
 

@@ -46,6 +46,7 @@ Description
 #ifndef thermalDEMCloud_H
 #define thermalDEMCloud_H
 
+#include "particleKinds.H"
 #include "fvCFD.H"
 #include "IOdictionary.H"
 #include "uniformDimensionedFields.H"
@@ -106,6 +107,7 @@ private:
     std::unique_ptr<particleCellMap> cellMap_;
     std::unique_ptr<fluidParticleExchange> exchange_;
     std::unique_ptr<couplingLimit> couplingLimit_;
+    List<particleKind> kinds_;          // of particles {}, in order (the kind field)
     particleCouplingValues values_;     // per owned particle, beside the DEM's arrays
 
     // Cell fields

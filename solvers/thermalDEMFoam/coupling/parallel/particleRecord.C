@@ -35,6 +35,7 @@ void putGhost(packer& out, const thermalDEM::ParticleInit& p)
     out.put(p.radius);
     out.put(p.T);
     out.put(double(p.material));
+    out.put(double(p.kind));
 }
 
 
@@ -48,6 +49,7 @@ void putGhost(packer& out, const thermalDEM::Particles& P, std::size_t i)
     p.radius = P.radius[i];
     p.T = P.T[i];
     p.material = P.material[i];
+    p.kind = P.kind[i];
     putGhost(out, p);
 }
 
@@ -62,6 +64,7 @@ thermalDEM::ParticleInit getGhost(unpacker& in)
     g.radius = in.get();
     g.T = in.get();
     g.material = int(in.get());
+    g.kind = int(in.get());
     return g;
 }
 
