@@ -105,6 +105,14 @@ thermalDEM_add_case_test(demSteps.autoParallel PROCS 2
 
 # restart (startFrom latestTime) equals the uninterrupted run bit for bit
 thermalDEM_add_case_test(restart COMMAND ${cases}/restart.sh ${work}/restart)
+# ... with two kinds of particle, their sizes drawn from two laws, falling (so that the
+# fluid fraction changes in the first step after the restart), serial and on 2 ranks
+thermalDEM_add_case_test(restart.kinds
+    COMMAND ${cases}/restart.sh ${work}/restart.kinds serial binaryFill)
+thermalDEM_add_case_test(restart.kinds.parallel PROCS 2
+    COMMAND ${cases}/restart.sh ${work}/restart.kinds.parallel parallel binaryFill)
+# the fill of those two kinds as placed: counts, no overlap, the sizes' laws
+thermalDEM_add_case_test(binaryFill COMMAND ${cases}/binaryFill/run.sh ${work}/binaryFill)
 # ... and decomposed on 2 ranks, restarted from the processor directories
 thermalDEM_add_case_test(restart.parallel PROCS 2
     COMMAND ${cases}/restart.sh ${work}/restart.parallel parallel)

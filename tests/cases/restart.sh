@@ -3,7 +3,8 @@
 # (serial): the heatingBed case (settling, contacts with history, convection, conduction)
 # run 0 -> 0.1 s in one go, and 0 -> 0.05 s then 0.05 -> 0.1 s. Every particle file and every
 # fluid field at 0.1 s, written with 17 digits (a double's round trip), must be identical.
-#   restart.sh <workdir> [parallel]
+#   restart.sh <workdir> [serial|parallel] [case]   (case: heatingBed, or binaryFill: two
+#   kinds of particle with size distributions)
 # parallel: the same decomposed on 2 ranks (split in x; particles cross the processor patch
 # as they settle), the restart read from the processor directories; every processor's files
 # compared. Then the 0.05 s state gathered by reconstructPar restarts serially with all of
@@ -12,10 +13,11 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 work=$1
 mode=${2:-serial}
+case=${3:-heatingBed}
 source "$here/../../etc/bashrc"
 rm -rf "$work"; mkdir -p "$work"
 prep() {
-    cp -r "$here/heatingBed" "$1"
+    cp -r "$here/$case" "$1"
     sed -i 's/^writeInterval .*/writeInterval   0.05;/; s/^writePrecision .*/writePrecision  17;/' \
         "$1/system/controlDict"
     (cd "$1" && blockMesh > log.blockMesh 2>&1)
@@ -42,7 +44,7 @@ fi
 dirs=.; [ "$mode" = parallel ] && dirs="processor0 processor1"
 status=0; n=0
 for d in $dirs; do
-for f in U p T alpha dragSource lagrangian/thermalDEMCloud/{position,U,omega,T,f,torque,Q,contactKind,contactOther,contactTri,contactShear,contactRoll,contactVn0}; do
+for f in U p T alpha dragSource lagrangian/thermalDEMCloud/{position,U,omega,T,d,kind,id,f,torque,Q,contactKind,contactOther,contactTri,contactShear,contactRoll,contactVn0}; do
     a="$work/straight/$d/0.1/$f"; b="$work/restarted/$d/0.1/$f"
     [ -f "$a" ] || { echo "FAIL: $a was not written"; status=1; continue; }
     if cmp -s <(sed 1,/^}/d "$a") <(sed 1,/^}/d "$b"); then n=$((n+1)); else

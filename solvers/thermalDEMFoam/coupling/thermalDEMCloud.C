@@ -187,6 +187,11 @@ Foam::thermalDEMCloud::thermalDEMCloud
         // used (the old time of the next) and the drag impulses it deposited
         if (cloudIO::readIfPresent(alpha_)) restartChecks::requireFluidFraction(alpha_);
         cloudIO::readIfPresent(Fd_);
+        // The old time must exist before the first step: created only there, by prepare()'s
+        // oldTime(), it is left marked with the start's time index, and the void fraction's
+        // correctBoundaryConditions() then stores the new alpha as the old one, losing the
+        // restart's (d(alpha)/dt of the first step after a restart was 0, not bit for bit)
+        alpha_.oldTime();
     }
     catch (const std::exception& err)
     {
