@@ -147,6 +147,10 @@ thermalDEM_add_case_test(parallelBed.heating PROCS 2
 thermalDEM_add_case_test(parallelBed.fill PROCS 2
     COMMAND ${cases}/parallelBed.sh fill ${work}/parallelBed.fill)
 
+# the binary bed's first 0.2 s: energy and particle-count balances of two kinds
+thermalDEM_add_case_test(tutorial.binaryBedHeating.short
+    COMMAND ${PROJECT_SOURCE_DIR}/tutorials/binaryBedHeating/Allrun.short ${work}/tutorial.binaryBedHeating.short)
+
 # the flagship's short variant (1.5 s of heating, in the tutorial's own run.short folder)
 thermalDEM_add_case_test(tutorial.liquidFluidizedBedHeating.short
     COMMAND ${PROJECT_SOURCE_DIR}/tutorials/liquidFluidizedBedHeating/Allrun.short)
