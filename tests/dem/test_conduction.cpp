@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 using namespace thermalDEM;
 using namespace thermalDEM::test;
 
@@ -22,25 +24,25 @@ double overlapFor(double F, double Es, double Rs)
     return std::pow(3 * F / (4 * Es * std::sqrt(Rs)), 2.0 / 3.0);
 }
 
-} // namespace
-
-// Two static particles held together by opposite external forces F exchange heat at
-// H = 2 lambda_h a, a = (3 F R*/(4 E*))^(1/3).
-TEST(Conduction, pressedPairConductance)
+// Two static particles of radii Ri, Rj held together by opposite external forces F [N] exchange
+// heat at H = 2 lambda_h a, a = (3 F R*/(4 E*))^(1/3), R* = Ri Rj/(Ri + Rj) (Hertz 1882;
+// Johnson 1985, sec. 4.2). Returns Q of particle i over the expected one, and that of j.
+std::pair<double, double> pressedPair(double Ri, double Rj, double F)
 {
-    const double R = 1e-3, F = 0.5, li = 200, lj = 50;
+    const double li = 200, lj = 50;
     MaterialTable mats;
     Material a = conductor(li), b = conductor(lj);
     b.name = "b";
     mats.add(a);
     mats.add(b);
-    const double Es = effectiveModulus(1e8, 0.3, 1e8, 0.3), Rs = 0.5 * R;
+    const double Es = effectiveModulus(1e8, 0.3, 1e8, 0.3), Rs = Ri * Rj / (Ri + Rj);
     const double d = overlapFor(F, Es, Rs);
     System sys(mats, quietSettings(1e-6));
     ParticleInit p, q;
-    p.radius = q.radius = R;
-    p.x = {-(R - 0.5 * d), 0, 0};
-    q.x = {R - 0.5 * d, 0, 0};
+    p.radius = Ri;
+    q.radius = Rj;
+    p.x = {-(Ri - 0.5 * d), 0, 0};
+    q.x = {Rj - 0.5 * d, 0, 0};
     p.T = 400;
     q.T = 300;
     q.material = 1;
@@ -56,10 +58,27 @@ TEST(Conduction, pressedPairConductance)
     sys.step();
     const double aExpected = std::cbrt(3 * F * Rs / (4 * Es));
     const double H = 2 * (2 * li * lj / (li + lj)) * aExpected;
-    // 1e-6: the tolerance; the pair stays at the equilibrium overlap to round-off
     const double Qexpected = H * (T1 - T0);
-    EXPECT_NEAR(P.Q[0] / Qexpected, 1, 1e-6);
-    EXPECT_NEAR(P.Q[1] / -Qexpected, 1, 1e-6);
+    return {P.Q[0] / Qexpected, P.Q[1] / -Qexpected};
+}
+
+} // namespace
+
+// 1e-6: the tolerance; the pair stays at the equilibrium overlap to round-off
+TEST(Conduction, pressedPairConductance)
+{
+    const auto r = pressedPair(1e-3, 1e-3, 0.5);
+    EXPECT_NEAR(r.first, 1, 1e-6);
+    EXPECT_NEAR(r.second, 1, 1e-6);
+}
+
+// Unequal spheres (1:4), as in a bed of two sizes: the contact radius from R* of the pair.
+// The equal-sphere R* = R/2 of the smaller one instead (a 15 % smaller a) made it fail.
+TEST(Conduction, pressedPairOfUnequalSpheres)
+{
+    const auto r = pressedPair(0.5e-3, 2e-3, 0.1);   // overlap 3 % of the smaller radius
+    EXPECT_NEAR(r.first, 1, 1e-6);
+    EXPECT_NEAR(r.second, 1, 1e-6);
 }
 
 // A particle pressed on a wall at fixed temperature: H = 2 lambda_h a with R* = R.
