@@ -12,6 +12,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -73,11 +74,16 @@ double peakMB()
 
 Scene makeScene(const Options& o)
 {
-    if (!o.sizes.empty())
-        return polydisperse(parseSizes(o.sizes), o.particles > 0 ? o.particles : 20000, o.cache);
     Scene s;
-    s.spheres = load(o.data + "/particles.txt");
-    s.Lx = resize(s.spheres, o.particles, 0.03);
+    if (!o.sizes.empty())
+        s = polydisperse(parseSizes(o.sizes), o.particles > 0 ? o.particles : 20000, o.cache);
+    else
+    {
+        s.spheres = load(o.data + "/particles.txt");
+        s.Lx = resize(s.spheres, o.particles, 0.03);
+    }
+    // the peers' box holds every sphere (LAMMPS' fixed boundaries lose those outside)
+    for (const auto& p : s.spheres) s.Lz = std::max(s.Lz, p.x.z + 2 * p.r);
     return s;
 }
 
@@ -138,6 +144,24 @@ double contactsPerSphere(const System& sys)
     return 2.0 * double(c) / double(p.nOwned);
 }
 
+// Seconds of one neighbour-list build of the bed as it is (the median of 5, each carrying the
+// history of the one before, as a rebuild during a run does).
+double neighbourBuildSeconds(const System& sys)
+{
+    const Particles p = sys.view();
+    NeighbourList nl;
+    nl.rebuild(p, sys.settings().skin, false);
+    std::vector<double> t;
+    for (int k = 0; k < 5; ++k)
+    {
+        const auto t0 = std::chrono::steady_clock::now();
+        nl.rebuild(p, sys.settings().skin, false);
+        t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::sort(t.begin(), t.end());
+    return t[2];
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -166,6 +190,9 @@ try
     std::printf("particles: %ld, steps: %ld, wall time of the steps: %.3f s (cpu %.3f s), "
                 "neighbour builds: %ld\n", long(n), o.steps, sec, cpu, sys->neighbours().builds);
     std::printf("cost per particle-step: %.1f ns (wall)\n", 1e9 * sec / (n * o.steps));
+    const double build = neighbourBuildSeconds(*sys);
+    std::printf("neighbour-list build: %.2f ms, the cost of %.1f steps\n", 1e3 * build,
+                build / (sec / double(o.steps)));
     const long touching = sys->neighbours().touching();
     std::printf("neighbour-list pairs: %zu, touching: %ld\n", sys->neighbours().j.size(), touching);
     std::printf("thermalDEM contacts per sphere: %.3f at the start, %.3f at the end\n", c0,
