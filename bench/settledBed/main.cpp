@@ -169,8 +169,6 @@ try
 {
     const Options o = parse(argc, argv);
     const Scene s = makeScene(o);
-    report(check(s), s);
-    std::fflush(stdout);
 
     auto sys = makeSystem(s, settings(s.dt));
     sys->initialise();
@@ -190,9 +188,6 @@ try
     std::printf("particles: %ld, steps: %ld, wall time of the steps: %.3f s (cpu %.3f s), "
                 "neighbour builds: %ld\n", long(n), o.steps, sec, cpu, sys->neighbours().builds);
     std::printf("cost per particle-step: %.1f ns (wall)\n", 1e9 * sec / (n * o.steps));
-    const double build = neighbourBuildSeconds(*sys);
-    std::printf("neighbour-list build: %.2f ms, the cost of %.1f steps\n", 1e3 * build,
-                build / (sec / double(o.steps)));
     const long touching = sys->neighbours().touching();
     std::printf("neighbour-list pairs: %zu, touching: %ld\n", sys->neighbours().j.size(), touching);
     std::printf("thermalDEM contacts per sphere: %.3f at the start, %.3f at the end\n", c0,
@@ -201,6 +196,11 @@ try
                 e0.kinetic, e1.kinetic, e0.heat, e1.heat);
     std::printf("thermalDEM particle-steps/s: %.4g\n", rate);
     std::printf("thermalDEM peak memory MB: %.1f\n", peakMB());
+    // after the memory figure: the check's cells and the copy timed here are not the run's
+    report(check(s), s);
+    const double build = neighbourBuildSeconds(*sys);
+    std::printf("neighbour-list build: %.2f ms, the cost of %.1f steps\n", 1e3 * build,
+                build / (sec / double(o.steps)));
     std::fflush(stdout);
 
     bool ok = peer(liggghts(), o.liggghts, o, s, rate, cpu, "ratio:");

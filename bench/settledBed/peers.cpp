@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -194,6 +195,7 @@ PeerRun runPeer(const Peer& peer, const Scene& s, bool asGiven, const std::strin
     readLog(log, steps, r);
     r.ok = r.loopSeconds > 0;
     if (!r.ok) std::cerr << peer.name << " failed, see " << screen << " and " << log << "\n";
+    else std::filesystem::remove_all(r.folder);     // kept only when the peer failed
     return r;
 }
 

@@ -26,7 +26,7 @@ struct PeerRun
     double peakMB = 0;          // peak resident set of the process
     double cpuSeconds = 0;      // user + system of the whole process (start-up included)
     double contactsStart = -1, contactsEnd = -1;    // sphere-sphere contacts per sphere
-    std::string folder;         // scratch folder with the log and screen output
+    std::string folder;         // scratch folder (log, screen output), removed after success
 };
 
 bool onPath(const std::string& program);
