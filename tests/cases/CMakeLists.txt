@@ -75,7 +75,7 @@ foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedMo
         wallTemperatureAbsurd courantAboveMaxCo
         # restarts: every list as long as the positions, nothing re-created from constant/
         restartTEmpty restartTShort restartIdShort restartOmegaShort restartQShort
-        restartWithoutCloud restartWithoutCloudOrMarker restartWithoutExactPositions
+        restartWithoutCloud restartWithoutCloudOrMarker restartWithoutExactPositions restartOtherKinds
         restartWithoutContactHistory restartUnfinishedWrite restartAlphaOutOfRange
         restartWithoutPositions)
     thermalDEM_add_case_test(badInput.${variant}

@@ -302,6 +302,19 @@ restartWithoutCloud)
 restartWithoutCloudOrMarker)
     prerun; rm -r 0.002/lagrangian 0.002/uniform/thermalDEMCloud
     expect=("restart at t = 0.002 has no cloud" "not re-created from constant/") ;;
+restartOtherKinds)
+    # written with the one kind "particles"; restarted with the same particles as kind "bed"
+    prerun
+    python3 - $props <<'PY2'
+import sys
+f = sys.argv[1]
+s = open(f).read()
+a = s.index('particles\n{'); b = s.index('}', a)
+body = s[s.index('{', a) + 1:b]
+s = s[:a] + 'particles\n{\n    bed\n    {' + body + '    }\n}' + s[b + 1:]
+open(f, 'w').write(s)
+PY2
+    expect=("was written with the particle kinds" "(particles)" "(bed)" "Keep the kinds' names and order") ;;
 restartWithoutExactPositions)
     prerun; rm $cloud/position
     expect=("position (the exact centres) is missing" "$cloud") ;;

@@ -447,13 +447,15 @@ void keepLocal(particleSet& s, const particleLocator& locator)
 }
 
 
-// A restart must have the kinds the cloud was written with, by name and in order: the kind
-// field holds their numbers
+// A restart must have the kinds the cloud was written with, by name and in order (the kind
+// field holds their numbers); kinds added after them are new
 void requireWrittenKinds(const fvMesh& mesh, const word& cloudName, const List<particleKind>& kinds)
 {
     const wordList written = cloudIO::writtenKinds(mesh, cloudName);
     const wordList now = kindNames(kinds);
-    if (!written.empty() && written != now)
+    bool same = written.size() <= now.size();
+    forAll(written, k) same = same && written[k] == now[k];
+    if (!same)
     {
         FatalErrorInFunction
             << "restart at t = " << mesh.time().timeName() << ": the cloud " << cloudName
