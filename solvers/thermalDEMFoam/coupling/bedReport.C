@@ -90,11 +90,20 @@ void Foam::bedReport::update(const thermalDEMCloud& cloud, const volScalarField*
     r.nEscaped = out.n;
     r.escapedMass = out.mass;
     r.escapedHeat = out.heat;
-    r.residual = (energyIn_ + r.wall - r.escapedHeat) - (r.dFluid + r.dParticles);
+    const auto in = cloud.injected();
+    r.nInjected = in.n;
+    r.injectedMass = in.mass;
+    r.injectedHeat = in.heat;
+    r.residual =
+        (energyIn_ + r.wall - r.escapedHeat + r.injectedHeat) - (r.dFluid + r.dParticles);
     scale_ = max
     (
         scale_,
-        max(mag(r.dFluid) + mag(r.dParticles), mag(energyIn_) + mag(r.wall) + r.escapedHeat)
+        max
+        (
+            mag(r.dFluid) + mag(r.dParticles),
+            mag(energyIn_) + mag(r.wall) + r.escapedHeat + r.injectedHeat
+        )
     );
     relativeResidual = scale_ > VSMALL ? r.residual/scale_ : 0;
     hasRow_ = true;
@@ -107,7 +116,8 @@ void Foam::bedReport::writeHeader(Ostream& os) const
         << " averaged since the row before (or the start)" << nl
         << "# time Tp_mean Tp_min Tp_max porosity h_mean Re_mean"
         << " Q_conv[W] Q_wallCond[W] E_in[J] E_fluid[J] E_particles[J]"
-        << " residual[J] relResidual N_particles N_escaped M_escaped[kg] E_escaped[J]" << nl
+        << " residual[J] relResidual N_particles N_escaped M_escaped[kg] E_escaped[J]"
+        << " N_injected M_injected[kg] E_injected[J]" << nl
         << "# start: E_fluid " << fluid0_ << " E_particles " << particles0_ << nl;
 }
 
@@ -125,7 +135,8 @@ void Foam::bedReport::writeRow(Ostream& os) const
         << r.porosity << ' ' << r.h << ' ' << r.Re << ' ' << Qconv << ' ' << Qwall << ' '
         << energyIn_ << ' ' << r.dFluid << ' ' << r.dParticles << ' ' << r.residual << ' '
         << relativeResidual << ' ' << r.nParticles << ' ' << r.nEscaped << ' ' << r.escapedMass
-        << ' ' << r.escapedHeat << endl;
+        << ' ' << r.escapedHeat << ' ' << r.nInjected << ' ' << r.injectedMass << ' '
+        << r.injectedHeat << endl;
 }
 
 

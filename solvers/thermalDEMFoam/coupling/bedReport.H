@@ -8,7 +8,8 @@ Description
     running energy balance
 
         residual = (energy in through the boundaries + heat from walls
-                    - heat m c T carried out by particles through escapePatches)
+                    - heat m c T carried out by particles through escapePatches
+                    + heat m c T brought in by injected particles)
                  - (change of fluid energy + change of particle energy)
 
     of the discrete equations: the boundary fluxes are those of the solved
@@ -49,6 +50,9 @@ class bedReport
         label nParticles = 0, nEscaped = 0;
         scalar escapedMass = 0;         // carried out through escapePatches [kg]
         scalar escapedHeat = 0;         // m c T carried out through escapePatches [J]
+        label nInjected = 0;
+        scalar injectedMass = 0;        // brought in by injection {} [kg]
+        scalar injectedHeat = 0;        // m c T brought in by injection {} [J]
     };
     rowValues now_;
     bool hasRow_ = false;

@@ -5,6 +5,8 @@
 #include "IOField.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
+#include "IStringStream.H"
+#include "OStringStream.H"
 #include "labelFieldIOField.H"
 #include "writeFailure.H"
 #include "labelIOField.H"
@@ -79,6 +81,7 @@ void Foam::cloudIO::writeParticles
     const fvMesh& mesh,
     const word& cloudName,
     const wordList& kindNames,
+    const dictionary& injection,
     const thermalDEM::System& sys,
     const std::vector<long>& cell
 )
@@ -154,6 +157,8 @@ void Foam::cloudIO::writeParticles
     );
     marker.add("nParticles", returnReduce(np, sumOp<label>()));
     marker.add("kinds", kindNames);
+    if (!injection.empty()) marker.add("injection", injection);
+    const fullPrecision digits;     // the injection's carried fraction and deferred centres
     writeOrStop(time, marker.objectPath(), [&]() { return marker.regIOobject::write(); });
 }
 
@@ -188,6 +193,32 @@ Foam::wordList Foam::cloudIO::writtenKinds(const fvMesh& mesh, const word& cloud
     }
     Pstream::scatter(names);
     return names;
+}
+
+
+Foam::dictionary Foam::cloudIO::writtenInjection(const fvMesh& mesh, const word& cloudName)
+{
+    // the master's record, the same on every rank (a rank may lack its uniform folder)
+    IOobject io
+    (
+        cloudName, mesh.time().timeName(), "uniform", mesh,
+        IOobject::MUST_READ, IOobject::NO_WRITE, false
+    );
+    string text;
+    if (Pstream::master() && io.typeHeaderOk<IOdictionary>(true))
+    {
+        const IOdictionary marker(io);
+        if (const dictionary* d = marker.findDict("injection"))
+        {
+            OStringStream os;
+            os.precision(17);
+            d->writeEntries(os);
+            text = os.str();
+        }
+    }
+    Pstream::scatter(text);
+    IStringStream is(text);
+    return dictionary(is);
 }
 
 

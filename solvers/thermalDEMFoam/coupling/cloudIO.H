@@ -12,8 +12,9 @@ Description
     starts from them) and the contact histories (contactKind, contactOther,
     contactTri, contactShear, contactRoll, contactVn0: one list per particle,
     one entry per touching contact recorded on it, so that decomposePar and
-    reconstructPar carry them; written with 17 digits). Last, on every rank, <time>/uniform/<cloudName>
-    (nParticles: the particles of all ranks): a restart checks that the ranks
+    reconstructPar carry them; written with 17 digits). Last, on every rank,
+    <time>/uniform/<cloudName> (nParticles: the particles of all ranks; the
+    kinds' names; the injection's state): a restart checks that the ranks
     read that many, so that a cloud missing on one rank is not taken for an
     empty rank, and a time whose write did not finish has no marker.
 \*---------------------------------------------------------------------------*/
@@ -43,12 +44,14 @@ struct restartState
     std::vector<thermalDEM::System::ContactRecord> history;
 };
 
-//- Write the owned particles that have a cell (cell[i] >= 0), at the current time
+//- Write the owned particles that have a cell (cell[i] >= 0), at the current time; the
+//  marker keeps the kinds' names and the injection's state (particleInjection.H)
 void writeParticles
 (
     const fvMesh& mesh,
     const word& cloudName,
     const wordList& kindNames,
+    const dictionary& injection,
     const thermalDEM::System& sys,
     const std::vector<long>& cell
 );
@@ -60,6 +63,10 @@ label writtenParticles(const fvMesh& mesh, const word& cloudName);
 //- The names of the particle kinds the cloud at the start time was written with (the same
 //  record), empty when it was written before kinds were kept
 wordList writtenKinds(const fvMesh& mesh, const word& cloudName);
+
+//- The injection's state the cloud at the start time was written with (the same record;
+//  the master's, on every rank), empty when there is none
+dictionary writtenInjection(const fvMesh& mesh, const word& cloudName);
 
 //- The restart state of the cloud registry c (read from its time), in cloudDir, for the
 //  particles of these ids (read already, one per position)

@@ -119,9 +119,12 @@ particleKind readKind
 }
 
 
+} // namespace
+
+
 // splitmix64 (Steele, Lea & Flood 2014, "Fast splittable pseudorandom number generators"):
 // the i-th number of a seed's sequence without drawing the ones before it
-double counterUniform(std::uint64_t seed, std::uint64_t i)
+double Foam::counterUniform(std::uint64_t seed, std::uint64_t i)
 {
     std::uint64_t z = seed*0x9E3779B97F4A7C15ULL + (i + 1)*0xBF58476D1CE4E5B9ULL;
     z = (z ^ (z >> 30))*0xBF58476D1CE4E5B9ULL;
@@ -129,8 +132,6 @@ double counterUniform(std::uint64_t seed, std::uint64_t i)
     z ^= z >> 31;
     return double(z >> 11)*0x1.0p-53;
 }
-
-} // namespace
 
 
 Foam::scalar Foam::particleKind::diameter(label i) const

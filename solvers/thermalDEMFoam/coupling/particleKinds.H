@@ -31,6 +31,8 @@ Description
 #include "thermalDEM/dem/sizeDistribution.hpp"
 #include "thermalDEM/dem/system.hpp"
 
+#include <cstdint>
+
 namespace Foam
 {
 
@@ -49,6 +51,10 @@ struct particleKind
     //  a counter-based draw, so the same on any number of ranks and in any order
     scalar diameter(label i) const;
 };
+
+//- The i-th uniform number in [0, 1) of a seed's sequence, without drawing the ones before
+//  it (the same on any number of ranks and in any order of draws)
+double counterUniform(std::uint64_t seed, std::uint64_t i);
 
 //- The kinds of particles {} (FatalIOError on a bad entry); sys gives the materials
 List<particleKind> readParticleKinds(const dictionary& propertiesDict, const thermalDEM::System& sys);

@@ -471,6 +471,7 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
 (
     const fvMesh& mesh,
     const List<particleKind>& kinds,
+    const wordList& injectedKinds,
     const word& cloudName,
     const particleLocator& locator,
     thermalDEM::System& sys
@@ -512,6 +513,21 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
             requireSmallerThanMesh(mesh, kd, kind.size.largest());
             particleSet ks;
             label nAll = 0;
+            if (!kd.found("fill") && !kd.found("positionsFile"))
+            {
+                if (!injectedKinds.found(kind.name))
+                {
+                    FatalIOErrorInFunction(kd)
+                        << "particles " << kind.name << " has neither fill nor positionsFile,"
+                        << " and no entry of injection {} names it" << nl
+                        << "    Give it fill { ... } or positionsFile <file> for the particles"
+                        << " of the start, or inject it (injection { <name> { kind "
+                        << kind.name << "; ... } })" << nl << exit(FatalIOError);
+                }
+                Info<< "thermalDEM: particles " << kind.name << ": " << kind.log.c_str()
+                    << ", injected only" << nl;
+                continue;
+            }
             if (kd.found("fill"))
             {
                 ks = fillRegion(kd.subDict("fill"), kind, locator, placed);

@@ -33,11 +33,13 @@ namespace Foam
 {
 
 //- Add the particles of the kinds of particles {} (or of the restart) to sys; returns the
-//  restart state to apply after the system is initialised (null without a restart)
+//  restart state to apply after the system is initialised (null without a restart). A kind
+//  of injectedKinds may have neither fill nor positionsFile (it enters during the run only).
 autoPtr<cloudIO::restartState> addParticles
 (
     const fvMesh& mesh,
     const List<particleKind>& kinds,
+    const wordList& injectedKinds,
     const word& cloudName,
     const particleLocator& locator,
     thermalDEM::System& sys

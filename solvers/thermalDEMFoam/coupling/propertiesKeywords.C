@@ -88,7 +88,9 @@ const Foam::keywordList& Foam::propertiesKeywords::topLevel()
             {"particles", "dictionary", "", "the particles: material, d, T and their positions"},
             {"walls", "dictionary", "", "the DEM walls: one entry per wall patch"},
             {"escapePatches", "(patch names)", "()",
-                "open boundaries the particles leave through (removed, counted in bed.dat)"}
+                "open boundaries the particles leave through (removed, counted in bed.dat)"},
+            {"injection", "dictionary", "-",
+                "particles that enter during the run: one entry per injection"}
         }
     };
     return k;
@@ -147,6 +149,46 @@ const Foam::keywordList& Foam::propertiesKeywords::fill()
             {"max", "[m]", "", "upper corner of the box"},
             {"number", "[-]", "", "number of particles, >= 1"},
             {"seed", "[-]", "1", "seed of the random sequence"}
+        }
+    };
+    return k;
+}
+
+
+const Foam::keywordList& Foam::propertiesKeywords::injectionPositions()
+{
+    static const keywordList k
+    {
+        "injection.positions",
+        {
+            {"type", "positions | patch", "", "positions: the centres of a file, at a time"},
+            {"kind", "kind name", "", "the particles' kind (material, size, T)"},
+            {"positionsFile", "file name", "", "constant/<file>: the centres (a vectorField)"},
+            {"time", "[s]", "", "added at the start of the first CFD step from time on"},
+            {"U", "[m/s]", "(0 0 0)", "their velocity"},
+            {"T", "[K]", "-", "their temperature; none: the kind's"},
+            {"seed", "[-]", "1", "seed of the diameters drawn from the kind's sizes"}
+        }
+    };
+    return k;
+}
+
+
+const Foam::keywordList& Foam::propertiesKeywords::injectionPatch()
+{
+    static const keywordList k
+    {
+        "injection.patch",
+        {
+            {"type", "positions | patch", "", "patch: at random on a patch, at a rate"},
+            {"kind", "kind name", "", "the particles' kind (material, size, T)"},
+            {"patch", "patch name", "", "an open patch of the mesh (not a DEM wall)"},
+            {"rate", "[1/s]", "", "particles per second, > 0"},
+            {"U", "[m/s]", "(0 0 0)", "their velocity"},
+            {"T", "[K]", "-", "their temperature; none: the kind's"},
+            {"start", "[s]", "0", "the injection's start time"},
+            {"end", "[s]", "-", "its end time, >= start; none: the end of the run"},
+            {"seed", "[-]", "1", "seed of the positions and diameters drawn"}
         }
     };
     return k;

@@ -51,6 +51,8 @@ namespace propertiesKeywords
     const keywordList& particles();     // particles { ... }
     const keywordList& fill();          // particles { fill { ... } }
     const keywordList& wall();          // walls { <patch or regex> { ... } }
+    const keywordList& injectionPositions();    // injection { <name> { type positions; } }
+    const keywordList& injectionPatch();        // injection { <name> { type patch; } }
 }
 
 // Reads the keywords of one dictionary with the defaults of its keyword list

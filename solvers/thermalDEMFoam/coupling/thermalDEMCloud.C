@@ -187,6 +187,10 @@ Foam::thermalDEMCloud::thermalDEMCloud
         // used (the old time of the next) and the drag impulses it deposited
         if (cloudIO::readIfPresent(alpha_)) restartChecks::requireFluidFraction(alpha_);
         cloudIO::readIfPresent(Fd_);
+        // the old time of the first step is this state: made now, it is kept when the first
+        // step changes alpha (made then, it would take the changed alpha, and particles
+        // injected in the first step would displace no fluid)
+        alpha_.oldTime();
     }
     catch (const std::exception& err)
     {
@@ -220,9 +224,19 @@ void Foam::thermalDEMCloud::buildSystem()
 
         addDEMWalls(mesh_, d, *sys_);
         kinds_ = readParticleKinds(d, *sys_);
+        injection_.reset
+        (
+            new particleInjection
+            (
+                mesh_, d, kinds_, *sys_, *locator_,
+                cloudIO::writtenInjection(mesh_, settings_.cloudName)
+            )
+        );
         const autoPtr<cloudIO::restartState> restart =
-            addParticles(mesh_, kinds_, settings_.cloudName, *locator_, *sys_);
-        halo_->setUp();
+            addParticles(mesh_, kinds_, injectedKinds(d), settings_.cloudName, *locator_, *sys_);
+        injection_->setUp();
+        // the ghost layer is as wide as the largest particle of any kind needs, injected too
+        halo_->setUp(0.5*largestDiameter(kinds_));
         migration_->setUp();
         halo_->exchange();
         sys_->initialise();
@@ -317,6 +331,22 @@ Foam::scalar Foam::thermalDEMCloud::maxCouplingDeltaT() const
 
 
 // * * * * * * * * * * * * * * Coupling phases  * * * * * * * * * * * * * * //
+
+void Foam::thermalDEMCloud::inject(scalar dt)
+{
+    if (!injection_->any()) return;
+    clock_.start(phaseClock::locate);
+    const particleInjection::broughtIn in = injection_->run(values_, mesh_.time().value(), dt);
+    clock_.stop();
+    if (in.n)
+    {
+        migration_->added(in.n);
+        clock_.start(phaseClock::DEM);
+        halo_->exchange();
+        clock_.stop();
+    }
+}
+
 
 void Foam::thermalDEMCloud::locate()
 {
@@ -477,6 +507,7 @@ void Foam::thermalDEMCloud::prepareStep(scalar dt)
 {
     // keep the fluid fraction of the last step as the old time of this one (d(alpha)/dt)
     alpha_.oldTime();
+    inject(dt);
     locate();
     if (stop_.requested()) return;
     voidFraction();
@@ -531,7 +562,10 @@ void Foam::thermalDEMCloud::evolveStep(scalar dt)
 void Foam::thermalDEMCloud::writeParticles() const
 {
     if (!active_) return;
-    cloudIO::writeParticles(mesh_, settings_.cloudName, kindNames(kinds_), *sys_, values_.cell);
+    cloudIO::writeParticles
+    (
+        mesh_, settings_.cloudName, kindNames(kinds_), injection_->state(), *sys_, values_.cell
+    );
 }
 
 

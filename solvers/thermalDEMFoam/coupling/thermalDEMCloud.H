@@ -12,6 +12,8 @@ Description
     Data flow of one coupling step (see thermalDEMFoam.C):
 
       prepare():  particles -> cells, at the start of a CFD step
+        inject        the particles that enter in this step (injection {}) and
+                      their ghosts
         locate        particle centres in cells (walk from the last known cell)
         voidFraction  cell fluid fraction alpha (centre | divided mapping) and
                       each particle's own void fraction (cell | REV)
@@ -59,6 +61,7 @@ Description
 #include "particleCellMap.H"
 #include "particleCouplingValues.H"
 #include "particleEscape.H"
+#include "particleInjection.H"
 #include "particleLocator.H"
 #include "phaseClock.H"
 #include "registeredCloud.H"
@@ -104,6 +107,7 @@ private:
     std::unique_ptr<halo> halo_;
     std::unique_ptr<migration> migration_;
     std::unique_ptr<particleEscape> escape_;
+    std::unique_ptr<particleInjection> injection_;
     std::unique_ptr<particleCellMap> cellMap_;
     std::unique_ptr<fluidParticleExchange> exchange_;
     std::unique_ptr<couplingLimit> couplingLimit_;
@@ -133,6 +137,8 @@ private:
     void checkSubSteps(scalar dt);
 
     // Phases of a coupling step
+    //- The particles that enter at the start of the CFD step of size dt, with their ghosts
+    void inject(scalar dt);
     void locate();
     void voidFraction();
     void exchangeCoefficients(scalar dt);
@@ -204,6 +210,11 @@ public:
     particleEscape::carriedOut escaped() const
     {
         return escape_ ? escape_->total() : particleEscape::carriedOut();
+    }
+    //- What the particles that entered through injection {} brought in since the start
+    particleInjection::broughtIn injected() const
+    {
+        return injection_ ? injection_->total() : particleInjection::broughtIn();
     }
     //- Heat convected to the particles, all ranks [J] (collective in parallel)
     scalar heatToParticles() const { return report_.totalHeatToParticles(); }

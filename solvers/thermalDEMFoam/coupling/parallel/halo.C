@@ -28,7 +28,7 @@ Foam::halo::halo
 {}
 
 
-void Foam::halo::setUp()
+void Foam::halo::setUp(scalar rMax)
 {
     if (!decomposed_) return;
     // Neighbours: the ranks whose mesh bounding box comes within reach of ours. Not only
@@ -44,7 +44,7 @@ void Foam::halo::setUp()
         if (isA<processorPolyPatch>(pp)) patchBoxes_.append(boundBox(pp.localPoints(), false));
     }
     const auto& P = sys_.view();
-    scalar r0 = 0;
+    scalar r0 = rMax;
     for (std::size_t i = 0; i < P.size(); ++i) r0 = max(r0, P.radius[i]);
     rMax_ = returnReduce(r0, maxOp<scalar>());
     reach_ = max(20*rMax_, (revRadius_ > 0 ? revRadius_ + rMax_ : 0) + 10*rMax_);

@@ -99,8 +99,9 @@ public:
         phaseClock& clock
     );
 
-    //- Find the neighbour ranks (after the particles were added)
-    void setUp();
+    //- Find the neighbour ranks (after the particles were added); rMax: the largest radius
+    //  a particle may have (of the kinds, injected ones too) [m]
+    void setUp(scalar rMax);
 
     //- Send the owned particles near each neighbour as ghosts, replace the ghosts here
     void exchange();

@@ -62,6 +62,9 @@ public:
     //- n particles were taken out on purpose (escapePatches) since the last run, over all
     //  ranks: the count it checks after each migration is lowered by as many
     void removed(label n) { nGlobal_ -= n; }
+
+    //- n particles were put in on purpose (injection) since the last run, over all ranks
+    void added(label n) { nGlobal_ += n; }
 };
 
 } // namespace Foam

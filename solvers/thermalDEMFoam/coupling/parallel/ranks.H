@@ -11,6 +11,7 @@ Description
 
 #include "Pstream.H"
 #include "boolList.H"
+#include "labelList.H"
 #include "ops.H"
 
 namespace Foam
@@ -23,6 +24,13 @@ inline void orOverRanks(boolList& flags)
 {
     Pstream::listCombineGather(flags, orEqOp<bool>());
     Pstream::listCombineScatter(flags);
+}
+
+//- Each value the smallest over the ranks (nothing to do on one rank)
+inline void minOverRanks(labelList& values)
+{
+    Pstream::listCombineGather(values, minEqOp<label>());
+    Pstream::listCombineScatter(values);
 }
 
 //- " on this rank" in a decomposed run, nothing on one rank: for messages about the
