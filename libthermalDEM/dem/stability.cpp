@@ -93,7 +93,8 @@ double expectedImpactSpeed(const Particles& p, const DEMSettings& s)
 StabilityReport assessStability(const Particles& p, const MaterialTable& mats,
                                 const PairTable& table, std::size_t nPlanes, std::size_t nMeshes,
                                 const std::vector<double>& sumH, const DEMSettings& s,
-                                TemperatureIntegrator integrator)
+                                TemperatureIntegrator integrator,
+                                const std::vector<ExpectedParticles>& expected)
 {
     StabilityReport r;
     r.dt = s.dt;
@@ -130,6 +131,19 @@ StabilityReport assessStability(const Particles& p, const MaterialTable& mats,
         Extremes& e = ext[p.material[i]];
         if (p.radius[i] < e.rLo) { e.rLo = p.radius[i]; e.mLo = p.mass[i]; }
         if (p.radius[i] > e.rHi) { e.rHi = p.radius[i]; e.mHi = p.mass[i]; }
+    }
+    const double pi = 3.14159265358979323846;
+    for (const ExpectedParticles& x : expected)
+    {
+        const Material& m = mats[x.material];
+        Extremes& e = ext[x.material];
+        for (const double R : {x.rMin, x.rMax})
+        {
+            const double mass = m.rho * 4.0 / 3.0 * pi * R * R * R;    // as Particles::add
+            if (R < e.rLo) { e.rLo = R; e.mLo = mass; }
+            if (R > e.rHi) { e.rHi = R; e.mHi = mass; }
+            r.rayleigh = std::min(r.rayleigh, rayleighTimeStep(R, m.rho, m.E, m.nu));
+        }
     }
     auto pairOf = [&](const PairKernel& k, double m1, double r1, double m2, double r2)
     {

@@ -62,13 +62,23 @@ struct StabilityReport
     std::string text() const;
 };
 
+// Particles of a material and a range of radii that may be added after the set-up (e.g.
+// injected during a run): the mechanical limits cover them as if they were there.
+struct ExpectedParticles
+{
+    int material = 0;
+    double rMin = 0, rMax = 0;  // [m], 0 < rMin <= rMax
+};
+
 // The report for the owned particles of p as they are now (coupling fields included), with
-// the per-particle conductance sums sumH of the set-up pass. Throws InputError if dt is not
-// a finite positive value.
+// the per-particle conductance sums sumH of the set-up pass, and the particles expected
+// (their Rayleigh and contact times; not their thermal limits, which need their contacts
+// and coupling). Throws InputError if dt is not a finite positive value.
 StabilityReport assessStability(const Particles& p, const MaterialTable& mats,
                                 const PairTable& table, std::size_t nPlanes, std::size_t nMeshes,
                                 const std::vector<double>& sumH, const DEMSettings& s,
-                                TemperatureIntegrator integrator);
+                                TemperatureIntegrator integrator,
+                                const std::vector<ExpectedParticles>& expected = {});
 
 // Refuse (throw InputError naming the limit and the remedies) a dt above the report's limits,
 // or only log the violation if s.allowUnstableTimeStep.

@@ -47,6 +47,17 @@ std::int64_t System::append(const ParticleInit& q, bool ghost)
     return c.gid;
 }
 
+void System::expectParticles(int material, double rMin, double rMax)
+{
+    if (material < 0 || material >= mats_.size())
+        throw InputError("expected particles", "material", str(material),
+                         "an index in [0, " + str(mats_.size()) + ")");
+    if (!(std::isfinite(rMin) && rMin > 0 && std::isfinite(rMax) && rMax >= rMin))
+        throw InputError("expected particles", "radii", str(rMin) + " " + str(rMax),
+                         "finite radii 0 < rMin <= rMax [m]");
+    expected_.push_back({material, rMin, rMax});
+}
+
 int System::addWall(const PlaneWall& w)
 {
     planes_.push_back(validatedPlane(w));
@@ -75,6 +86,7 @@ void System::initialise()
     {
         double rmax = 0;
         for (double r : p_.radius) rmax = std::max(rmax, r);
+        for (const ExpectedParticles& e : expected_) rmax = std::max(rmax, e.rMax);
         set_.skin = defaultSkin(rmax);
     }
     rebuildLists();
@@ -88,7 +100,7 @@ void System::initialise()
 void System::assessStability()
 {
     report_ = thermalDEM::assessStability(p_, mats_, table_, planes_.size(), meshes_.size(), sumH_,
-                                          set_, integrator_);
+                                          set_, integrator_, expected_);
     set_.dt = report_.dt;       // dt 0: the advisor's limit
     release_.configure(report_.impactSpeed, set_.energyGainTolerance);
     log(report_.text());

@@ -53,6 +53,9 @@ public:
     std::int64_t addParticle(const ParticleInit& p, bool ghost = false);
     int addWall(const PlaneWall& w);
     int addWall(const TriangleWall& w);
+    // Particles of this material and radii [m] that may be added later (e.g. injected): the
+    // stability report and the default skin cover them. Before initialise().
+    void expectParticles(int material, double rMin, double rMax);
     // Validate input, compute the stability report, build the lists and the initial forces.
     // Settings dt 0: dt becomes the report's dtLimit (the largest step the advisor accepts).
     void initialise();
@@ -204,7 +207,8 @@ private:
     RelaxWeights relax_;                        // integrator weights kept over a coupling step
     ConductionCorrection correction_ = ConductionCorrection::none;
     TemperatureIntegrator integrator_ = TemperatureIntegrator::explicitEuler;
-    std::vector<double> sumH_;                  // conductance sum per particle at set-up [W/K]
+    std::vector<double> sumH_;
+    std::vector<ExpectedParticles> expected_;  // particles that may be added later                  // conductance sum per particle at set-up [W/K]
     double time_ = 0;
     long steps_ = 0;
     std::int64_t nextGid_ = 0;

@@ -204,8 +204,8 @@ Foam::dictionary Foam::cloudIO::writtenInjection(const fvMesh& mesh, const word&
         cloudName, mesh.time().timeName(), "uniform", mesh,
         IOobject::MUST_READ, IOobject::NO_WRITE, false
     );
-    string text;
-    if (Pstream::master() && io.typeHeaderOk<IOdictionary>(true))
+    string text(" ");       // never empty: an empty string is not sent as one
+    if (io.typeHeaderOk<IOdictionary>(true))    // on every rank: the read may be collective
     {
         const IOdictionary marker(io);
         if (const dictionary* d = marker.findDict("injection"))
@@ -213,7 +213,7 @@ Foam::dictionary Foam::cloudIO::writtenInjection(const fvMesh& mesh, const word&
             OStringStream os;
             os.precision(17);
             d->writeEntries(os);
-            text = os.str();
+            text += os.str();
         }
     }
     Pstream::scatter(text);

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <iomanip>
 #include <map>
 
 namespace
@@ -312,17 +313,17 @@ void Foam::particleInjection::writeLines
             mesh_.time().globalPath()/"postProcessing"/"injection"
           / mesh_.time().timeName(mesh_.time().startTime().value());
         mkDir(dir);
-        file_.reset(new OFstream(dir/"injected.dat"));
-        file_->precision(17);
-        *file_ << "# particles injected: time id kind d[m] x y z [m] T[K]" << nl;
+        file_.reset(new std::ofstream(dir/"injected.dat"));
+        *file_ << std::setprecision(17)
+               << "# particles injected: time id kind d[m] x y z [m] T[K]\n";
     }
-    OFstream& os = *file_;
+    std::ofstream& os = *file_;
     forAll(entered, j)
     {
         const injectionCandidate& c = entered[j];
         const injectionSource& src = sources_[c.source];
         os  << mesh_.time().value() << ' ' << firstId + j << ' ' << src.kind() << ' ' << c.d
-            << ' ' << c.x.x() << ' ' << c.x.y() << ' ' << c.x.z() << ' ' << src.T() << nl;
+            << ' ' << c.x.x() << ' ' << c.x.y() << ' ' << c.x.z() << ' ' << src.T() << '\n';
     }
     os.flush();
 }

@@ -33,10 +33,10 @@ Description
 
 #include "injectionSources.H"
 #include "particleCouplingValues.H"
-#include "OFstream.H"
 
 #include "thermalDEM/dem/system.hpp"
 
+#include <fstream>
 #include <memory>
 #include <vector>
 
@@ -72,7 +72,7 @@ private:
     scalar dMax_ = 0;                   // largest diameter of all kinds [m]
     broughtIn total_;                   // since the start of this run
     label droppedBefore_ = 0;           // dropped in the run(s) before a restart
-    std::unique_ptr<OFstream> file_;    // injected.dat, on the master
+    std::unique_ptr<std::ofstream> file_;   // injected.dat, on the master
 
     bool clearOfWalls(const point& x, scalar r) const;
     void writeLines(const std::vector<injectionCandidate>& entered, label firstId);

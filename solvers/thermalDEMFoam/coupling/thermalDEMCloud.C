@@ -232,8 +232,15 @@ void Foam::thermalDEMCloud::buildSystem()
                 cloudIO::writtenInjection(mesh_, settings_.cloudName)
             )
         );
+        const wordList injected = injectedKinds(d);
         const autoPtr<cloudIO::restartState> restart =
-            addParticles(mesh_, kinds_, injectedKinds(d), settings_.cloudName, *locator_, *sys_);
+            addParticles(mesh_, kinds_, injected, settings_.cloudName, *locator_, *sys_);
+        // the stability report and the skin cover the sizes that may be injected
+        for (const particleKind& k : kinds_)
+        {
+            if (!injected.found(k.name)) continue;
+            sys_->expectParticles(k.material, 0.5*k.size.smallest(), 0.5*k.size.largest());
+        }
         injection_->setUp();
         // the ghost layer is as wide as the largest particle of any kind needs, injected too
         halo_->setUp(0.5*largestDiameter(kinds_));
