@@ -42,6 +42,17 @@ thermalDEM_add_case_test(escapingBed.restart
 thermalDEM_add_case_test(escapingBed.refused
     COMMAND ${cases}/escapingBed/run.sh ${work}/escapingBed.refused refused)
 
+# particles that enter during the run (injection {}): count in minus out, what they bring
+# in, the energy balance; the same particles on 1 and 2 ranks; restart bit for bit
+thermalDEM_add_case_test(injectingBed
+    COMMAND ${cases}/injectingBed/run.sh ${work}/injectingBed serial)
+thermalDEM_add_case_test(injectingBed.parallel PROCS 2
+    COMMAND ${cases}/injectingBed/run.sh ${work}/injectingBed.parallel parallel)
+thermalDEM_add_case_test(injectingBed.restart
+    COMMAND ${cases}/injectingBed/run.sh ${work}/injectingBed.restart restart)
+thermalDEM_add_case_test(injectingBed.restartParallel PROCS 2
+    COMMAND ${cases}/injectingBed/run.sh ${work}/injectingBed.restartParallel restartParallel)
+
 # the bed statistics as a function object: writeControl, timeStart, none, -postProcess
 thermalDEM_add_case_test(bedFunctionObject
     COMMAND ${cases}/bedFunctionObject/run.sh ${work}/bedFunctionObject)

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# injectingBed: particles enter during the run (a batch from a positions file at t = 0.02 s,
+# a stream at the inlet patch, 1000 per second) and leave through the open ends
+# (escapePatches); the checks of check.py. Modes:
+#   serial     one rank, 0 -> 0.2 s
+#   parallel   the same on 2 ranks split in x (parallelBed's decomposeParDict: the inlet is
+#              split between them), then check.py, and the particles that entered against a
+#              serial run's: injected.dat identical (time, id, kind, d, centre, T; 17 digits)
+#   restart    0 -> 0.1 s in one go against 0 -> 0.05 s and a restart to 0.1 s, with the
+#              stream running across the restart and a candidate deferred at 0.05 s: every
+#              cloud file and the cloud's marker (the injection's state) identical at 0.1 s
+#   restartParallel   the same on 2 ranks, each processor's files
+#   run.sh <workdir> serial|parallel|restart|restartParallel
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+work=$1; mode=$2
+source "$here/../../../etc/bashrc"
+rm -rf "$work"; mkdir -p "$(dirname "$work")"
+cp -r "$here" "$work"
+cd "$work"
+blockMesh > log.blockMesh 2>&1 || { tail -20 log.blockMesh; exit 1; }
+decompose() {
+    cp "$here/../parallelBed/system/decomposeParDict" system/
+    decomposePar > log.decomposePar 2>&1 || { tail -20 log.decomposePar; exit 1; }
+}
+solve() {  # solve <np> <log>
+    if [ "$1" = 1 ]; then thermalDEMFoam > "$2" 2>&1 || { tail -30 "$2"; exit 1; }
+    else mpirun -np "$1" thermalDEMFoam -parallel > "$2" 2>&1 || { tail -30 "$2"; exit 1; }; fi
+}
+case $mode in
+serial)
+    solve 1 log.thermalDEMFoam
+    python3 "$here/check.py" . log.thermalDEMFoam ;;
+parallel)
+    serial=../injectingBed.serialReference.$$
+    cp -r . $serial
+    (cd $serial && solve 1 log.thermalDEMFoam)
+    decompose
+    solve 2 log.thermalDEMFoam
+    status=0
+    python3 "$here/check.py" . log.thermalDEMFoam || status=1
+    a=$serial/postProcessing/injection/0/injected.dat b=postProcessing/injection/0/injected.dat
+    if cmp -s $a $b; then
+        echo "injected.dat identical on 1 and 2 ranks: $(grep -vc '^#' $b) particles"
+    else
+        echo "FAIL: the particles that entered differ between 1 and 2 ranks:"
+        diff $a $b | head -6; status=1
+    fi
+    rm -rf $serial
+    [ $status = 0 ] && echo PASS
+    exit $status ;;
+restart|restartParallel)
+    sed -i 's/^writeInterval .*/writeInterval   0.05;/; s/^writePrecision .*/writePrecision  17;/;
+            s/^endTime .*/endTime         0.1;/' system/controlDict
+    np=1; dirs=.
+    if [ $mode = restartParallel ]; then np=2; dirs="processor0 processor1"; decompose; fi
+    r=../restarted.$$
+    cp -r . $r
+    solve $np log.thermalDEMFoam
+    (cd $r && sed -i 's/^endTime .*/endTime         0.05;/' system/controlDict && solve $np log.first \
+        && sed -i 's/^endTime .*/endTime         0.1;/' system/controlDict && solve $np log.second)
+    status=0; n=0
+    for p in $dirs; do
+        for f in $(cd $p/0.1/lagrangian/thermalDEMCloud && ls) ../../uniform/thermalDEMCloud; do
+            a=$p/0.1/lagrangian/thermalDEMCloud/$f b=$r/$p/0.1/lagrangian/thermalDEMCloud/$f
+            if cmp -s <(sed 1,/^}/d $a) <(sed 1,/^}/d $b); then n=$((n+1))
+            else echo "FAIL: $a differs after the restart"; status=1; fi
+        done
+    done
+    marker=$r/0.05/uniform/thermalDEMCloud
+    [ $np = 1 ] || marker=$r/processor0/0.05/uniform/thermalDEMCloud
+    deferred=$(sed -n 's/^ *deferredSource *\([0-9]*\).*/\1/p' $marker)
+    echo "$n cloud files (and markers) identical at 0.1 s; $deferred candidate(s) deferred at the restart at 0.05 s"
+    [ "${deferred:-0}" -gt 0 ] || { echo "FAIL: none deferred at the restart (vacuous)"; status=1; }
+    grep -q "injected in the step to t = 0.051 " $r/log.second \
+        || { echo "FAIL: the stream did not run on after the restart"; status=1; }
+    rm -rf $r
+    [ $status = 0 ] && echo "PASS: bit for bit across the restart"
+    exit $status ;;
+esac
