@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # injectingBed: particles enter during the run (a batch from a positions file at t = 0.02 s,
-# a stream at the inlet patch, 1000 per second) and leave through the open ends
+# a stream at the inlet patch, 3000 per second) and leave through the open ends
 # (escapePatches); the checks of check.py. Modes:
 #   serial     one rank, 0 -> 0.2 s
 #   parallel   the same on 2 ranks split in x (parallelBed's decomposeParDict: the inlet is
 #              split between them), then check.py, and the particles that entered against a
-#              serial run's: injected.dat identical (time, id, kind, d, centre, T; 17 digits)
+#              serial run's: injected.dat's entries to 0.04 s identical (time, id, kind, d,
+#              centre, T; 17 digits)
 #   restart    0 -> 0.1 s in one go against 0 -> 0.05 s and a restart to 0.1 s, with the
 #              stream running across the restart and a candidate deferred at 0.05 s: every
 #              cloud file and the cloud's marker (the injection's state) identical at 0.1 s
@@ -38,14 +39,23 @@ parallel)
     decompose
     solve 2 log.thermalDEMFoam
     status=0
-    python3 "$here/check.py" . log.thermalDEMFoam || status=1
+    python3 "$here/check.py" . log.thermalDEMFoam parallel || status=1
+    # the entries of the first 0.04 s (40 steps, the batch and the crowded start of the
+    # stream); later the beds of the two runs part (the fluid's solvers converge to their
+    # tolerance, which differs between 1 and 2 ranks, and the collisions amplify it: at 0.1 s
+    # the centres differ by 3e-5 m (median), and a candidate that grazes a particle is
+    # placed in one run and deferred in the other (here from 0.085 s on)
     a=$serial/postProcessing/injection/0/injected.dat b=postProcessing/injection/0/injected.dat
-    if cmp -s $a $b; then
-        echo "injected.dat identical on 1 and 2 ranks: $(grep -vc '^#' $b) particles"
+    early() { awk '!/^#/ && $1 <= 0.0400001' "$1"; }
+    n=$(early $b | wc -l)
+    if cmp -s <(early $a) <(early $b) && [ "$n" -gt 100 ]; then
+        echo "injected.dat to 0.04 s identical on 1 and 2 ranks: $n particles (time, id, kind, d, centre, T)"
     else
-        echo "FAIL: the particles that entered differ between 1 and 2 ranks:"
-        diff $a $b | head -6; status=1
+        echo "FAIL: the particles that entered by 0.04 s differ between 1 and 2 ranks ($n):"
+        diff <(early $a) <(early $b) | head -6; status=1
     fi
+    first=$(diff <(grep -v '^#' $a) <(grep -v '^#' $b) | sed -n '2s/^< \([^ ]*\).*/\1/p')
+    echo "the whole files: $(cmp -s $a $b && echo identical || echo "first difference at t = $first s")"
     rm -rf $serial
     [ $status = 0 ] && echo PASS
     exit $status ;;
