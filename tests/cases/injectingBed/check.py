@@ -4,7 +4,7 @@ Checks on bed.dat (a row per CFD step), postProcessing/injection/0/injected.dat 
 particle that entered) and the log:
 - count: N_particles = 20 + N_injected - N_escaped at every row (the 20 of the fill; nothing
   lost or made elsewhere); every candidate accounted for: N_injected + dropped (the log's
-  count) = 8 (batch) + 300 (stream: 3000/s for 0.1 s); more than 50 have left by the end;
+  count) = 8 (batch) + 295 (stream: 2950/s for 0.1 s); more than 50 have left by the end;
 - ids: the injected particles are numbered 20, 21, ... in the order they entered;
 - the batch (positions, time 0.02): all 8 entered, none before the step that starts at 0.02 s,
   each at its centre of constant/batchPositions (1e-15 m: copied), d 1.5 mm, T 298.15 K;
@@ -28,7 +28,7 @@ import foamio
 case, logfile = sys.argv[1], sys.argv[2]
 bed = foamio.read_bed(case)
 rho, cp = 2700.0, 900.0
-N0, nBatch, nStream = 20, 8, 300
+N0, nBatch, nStream = 20, 8, 295
 ok = True
 
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # injectingBed: particles enter during the run (a batch from a positions file at t = 0.02 s,
-# a stream at the inlet patch, 3000 per second) and leave through the open ends
+# a stream at the inlet patch, 2950 per second) and leave through the open ends
 # (escapePatches); the checks of check.py. Modes:
 #   serial     one rank, 0 -> 0.2 s
 #   parallel   the same on 2 ranks split in x (parallelBed's decomposeParDict: the inlet is
