@@ -88,7 +88,12 @@ foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedMo
         restartTEmpty restartTShort restartIdShort restartOmegaShort restartQShort
         restartWithoutCloud restartWithoutCloudOrMarker restartWithoutExactPositions
         restartWithoutContactHistory restartUnfinishedWrite restartAlphaOutOfRange
-        restartWithoutPositions)
+        restartWithoutPositions
+        # injection {}: every bad entry stops before the first step
+        injectionUnknownKind injectionUnknownPatch injectionWallPatch injectionRateZero
+        injectionEndBeforeStart injectionMissingRate injectionUnknownType
+        injectionMisspeltKeyword injectionTimeBeforeStart injectionPointOutsideMesh
+        kindWithoutPositions)
     thermalDEM_add_case_test(badInput.${variant}
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
 endforeach()

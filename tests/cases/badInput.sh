@@ -340,6 +340,47 @@ restartOneRankCloudMissing)
     np=2; prerun; rm -r processor0/$cloud
     [ -f processor1/$cloud/position ] || { echo "FAIL: processor1 holds no cloud (vacuous)"; exit 1; }
     expect=("was written with 294 particles but" "per rank: 2(0 " "not re-created from constant/") ;;
+injectionUnknownKind|injectionUnknownPatch|injectionWallPatch|injectionRateZero|\
+injectionEndBeforeStart|injectionMissingRate|injectionUnknownType|injectionMisspeltKeyword)
+    # injection {} at the top level: one bad entry each (the one kind is named "particles")
+    entry="type patch; kind particles; patch outlet; rate 1000;"
+    case $variant in
+    injectionUnknownKind) entry="type patch; kind feed; patch outlet; rate 1000;"
+        expect=("injection feed kind feed is not a kind of particles {}" "Valid kinds: 1(particles)") ;;
+    injectionUnknownPatch) entry="type patch; kind particles; patch outlett; rate 1000;"
+        expect=("injection feed patch outlett is no patch of the mesh" "Valid: the open patches of the mesh that are not DEM walls 1(outlet)") ;;
+    injectionWallPatch) entry="type patch; kind particles; patch inlet; rate 1000;"
+        expect=("injection feed patch inlet is a DEM wall (walls {})" "1(outlet)") ;;
+    injectionRateZero) entry="type patch; kind particles; patch outlet; rate 0;"
+        expect=("injection feed rate 0 is not valid; expected a finite number of particles per second > 0 [1/s]") ;;
+    injectionEndBeforeStart) entry="$entry start 0.01; end 0.005;"
+        expect=("injection feed end 0.005 is not valid; expected a finite time >= start 0.01 [s]") ;;
+    injectionMissingRate) entry="type patch; kind particles; patch outlet;"
+        expect=("rate" "not found" "injection.feed") ;;
+    injectionUnknownType) entry="type cone; kind particles;"
+        expect=("injection feed type cone is not valid; expected one of (positions patch)") ;;
+    injectionMisspeltKeyword) entry="$entry strat 0.01;"
+        expect=("Unknown keyword strat" "did you mean start?") ;;
+    esac
+    printf 'injection\n{\n    feed { %s }\n}\n' "$entry" >> $props
+    expect+=("thermalDEMProperties") ;;
+injectionTimeBeforeStart|injectionPointOutsideMesh)
+    # a positions injection: its time before the start time; a centre above the column
+    time=0.001; z=0.03
+    [ $variant = injectionTimeBeforeStart ] && time=-0.001
+    [ $variant = injectionPointOutsideMesh ] && z=0.07
+    printf 'FoamFile { version 2.0; format ascii; class vectorField; object batch; }\n2\n((0.006 0.006 0.02) (0.006 0.006 %s))\n' $z > constant/batch
+    printf 'injection\n{\n    batch { type positions; kind particles; positionsFile batch; time %s; }\n}\n' $time >> $props
+    if [ $variant = injectionTimeBeforeStart ]; then
+        expect=("injection batch time -0.001 is before the start time 0" "Expected a time >= 0")
+    else
+        expect=("injection batch positionsFile batch: entry 1, centre (0.006 0.006 0.07)" "is outside the mesh")
+    fi
+    expect+=("thermalDEMProperties") ;;
+kindWithoutPositions)
+    # a kind with neither fill nor positionsFile that no injection names
+    sed -i 's/^    positionsFile particlePositions;$//' $props
+    expect=("particles particles has neither fill nor positionsFile, and no entry of injection {} names it" "thermalDEMProperties") ;;
 *) echo "unknown variant $variant"; exit 2 ;;
 esac
 [ -f constant/polyMesh/faces ] || blockMesh > log.blockMesh 2>&1

@@ -202,15 +202,19 @@ void Foam::injectionSource::readPatch
     patch_ = d.get<word>("patch");
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
     const label p = pbm.findPatchID(patch_);
+    const dictionary* walls = props.findDict("walls");
     wordList valid;
     for (const polyPatch& pp : pbm)
     {
-        if (!pp.coupled() && !isA<wallPolyPatch>(pp) && pp.type() != "empty")
+        if
+        (
+            !pp.coupled() && !isA<wallPolyPatch>(pp) && pp.type() != "empty"
+         && !(walls && walls->found(pp.name(), keyType::REGEX))
+        )
         {
             valid.append(pp.name());
         }
     }
-    const dictionary* walls = props.findDict("walls");
     std::string why;
     if (p < 0) why = "is no patch of the mesh";
     else if (pbm[p].coupled() || pbm[p].type() == "empty")
@@ -225,7 +229,8 @@ void Foam::injectionSource::readPatch
     {
         FatalIOErrorInFunction(d)
             << "injection " << name_ << " patch " << patch_ << " " << why.c_str() << nl
-            << "    Valid: the open patches of the mesh " << valid << nl << exit(FatalIOError);
+            << "    Valid: the open patches of the mesh that are not DEM walls " << valid << nl
+            << exit(FatalIOError);
     }
     rate_ = r.get<scalar>("rate");
     if (!(std::isfinite(rate_) && rate_ > 0))
