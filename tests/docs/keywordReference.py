@@ -22,7 +22,8 @@ from pathlib import Path
 # (checked below): the page explains what they do to the coupled steps.
 TIME_CONTROLS = {"maxCo", "maxDeltaT"}
 # Read by the solver from a file it writes itself, not a user's keyword.
-INTERNAL = {"nParticles"}
+INTERNAL = {"nParticles", "nextId", "dropped", "sources", "done", "carry", "drawn",
+            "wallDropped", "deferredSource", "deferredX", "deferredD", "deferredTries"}
 
 errors = []
 
