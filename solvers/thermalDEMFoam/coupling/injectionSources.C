@@ -284,7 +284,8 @@ void Foam::injectionSource::readPatch
 
 Foam::point Foam::injectionSource::drawOnPatch(std::uint64_t k, scalar r) const
 {
-    // a triangle by area, then a uniform point in it (square-root parametrisation)
+    // a triangle by area, then a uniform point in it (square-root parametrisation: Osada,
+    // Funkhouser, Chazelle & Dobkin 2002, "Shape distributions")
     const scalar u = counterUniform(stream_, 4*k)*cumulativeArea_.back();
     const std::size_t i = std::min
     (
