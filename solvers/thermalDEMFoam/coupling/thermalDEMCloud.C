@@ -189,8 +189,9 @@ Foam::thermalDEMCloud::thermalDEMCloud
         cloudIO::readIfPresent(Fd_);
         // The old time must exist before the first step: created only there, by prepare()'s
         // oldTime(), it is left marked with the start's time index, and the void fraction's
-        // correctBoundaryConditions() then stores the new alpha as the old one, losing the
-        // restart's (d(alpha)/dt of the first step after a restart was 0, not bit for bit)
+        // correctBoundaryConditions() then stores the new alpha as the old one: after a
+        // restart d(alpha)/dt of the first step was 0 (not bit for bit), and particles
+        // injected in the first step displaced no fluid
         alpha_.oldTime();
     }
     catch (const std::exception& err)
@@ -225,9 +226,26 @@ void Foam::thermalDEMCloud::buildSystem()
 
         addDEMWalls(mesh_, d, *sys_);
         kinds_ = readParticleKinds(d, *sys_);
+        injection_.reset
+        (
+            new particleInjection
+            (
+                mesh_, d, kinds_, *sys_, *locator_,
+                cloudIO::writtenInjection(mesh_, settings_.cloudName)
+            )
+        );
+        const wordList injected = injectedKinds(d);
         const autoPtr<cloudIO::restartState> restart =
-            addParticles(mesh_, kinds_, settings_.cloudName, *locator_, *sys_);
-        halo_->setUp();
+            addParticles(mesh_, kinds_, injected, settings_.cloudName, *locator_, *sys_);
+        // the stability report and the skin cover the sizes that may be injected
+        for (const particleKind& k : kinds_)
+        {
+            if (!injected.found(k.name)) continue;
+            sys_->expectParticles(k.material, 0.5*k.size.smallest(), 0.5*k.size.largest());
+        }
+        injection_->setUp();
+        // the ghost layer is as wide as the largest particle of any kind needs, injected too
+        halo_->setUp(0.5*largestDiameter(kinds_));
         migration_->setUp();
         halo_->exchange();
         sys_->initialise();
@@ -322,6 +340,22 @@ Foam::scalar Foam::thermalDEMCloud::maxCouplingDeltaT() const
 
 
 // * * * * * * * * * * * * * * Coupling phases  * * * * * * * * * * * * * * //
+
+void Foam::thermalDEMCloud::inject(scalar dt)
+{
+    if (!injection_->any()) return;
+    clock_.start(phaseClock::locate);
+    const particleInjection::broughtIn in = injection_->run(values_, mesh_.time().value(), dt);
+    clock_.stop();
+    if (in.n)
+    {
+        migration_->added(in.n);
+        clock_.start(phaseClock::DEM);
+        halo_->exchange();
+        clock_.stop();
+    }
+}
+
 
 void Foam::thermalDEMCloud::locate()
 {
@@ -482,6 +516,7 @@ void Foam::thermalDEMCloud::prepareStep(scalar dt)
 {
     // keep the fluid fraction of the last step as the old time of this one (d(alpha)/dt)
     alpha_.oldTime();
+    inject(dt);
     locate();
     if (stop_.requested()) return;
     voidFraction();
@@ -536,7 +571,10 @@ void Foam::thermalDEMCloud::evolveStep(scalar dt)
 void Foam::thermalDEMCloud::writeParticles() const
 {
     if (!active_) return;
-    cloudIO::writeParticles(mesh_, settings_.cloudName, kindNames(kinds_), *sys_, values_.cell);
+    cloudIO::writeParticles
+    (
+        mesh_, settings_.cloudName, kindNames(kinds_), injection_->state(), *sys_, values_.cell
+    );
 }
 
 
