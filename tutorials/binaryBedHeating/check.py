@@ -8,7 +8,10 @@ At every row of bed.dat:
   1e-12 tolerance, so 1e-8 leaves four orders of margin);
 - the particle count closes: N_particles = 950 + N_injected - N_escaped (N_injected when the
   case injects).
-Both kinds must have taken heat (their mean temperature above the initial 298.15 K by 1 K).
+Both bed kinds must have taken heat (their mean temperature above the initial 298.15 K by 1 K),
+and the fines' batch (300) must have entered, and all of it must have left by the end: their
+terminal velocity, 0.05-0.07 m/s (Brown & Lawler's drag), is below the 0.15 m/s of the
+water above the bed.
 At the end of a run of 3 s or more:
 - both kinds within 0.5 K of the water's 353.15 K: the walls are adiabatic, so the only
   steady state is the inlet temperature (the bed's time constant, m c_p / (rho c U A) with
@@ -50,7 +53,12 @@ if bad:
 
 s = species(case)
 tEnd = s['small']['time'][-1]
-for k, v in s.items():
+if int(injected[-1]) != 300:
+    fail('expected the batch of 300 fines to enter, %d did' % injected[-1])
+if s['fines']['n'][-1] != 0 or int(bed['N_escaped'][-1]) != 300:
+    fail('the fines did not all leave (%d still in the column)' % s['fines']['n'][-1])
+for k in ('small', 'large'):
+    v = s[k]
     print('%-5s: %d spheres, mean height %.2f mm, mean T %.3f K at t = %g s'
           % (k, v['n'][-1], 1000 * v['height'][-1], v['T'][-1], tEnd))
     if not v['T'][-1] > 298.15 + 1:

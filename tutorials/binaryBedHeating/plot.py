@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Segregation and heating of the binary bed: each kind's mean height and mean temperature
-against time, from the written clouds, into <case>/plots/segregation.png.
+against time, and the fines in the column, from the written clouds, into
+<case>/plots/segregation.png.
     python3 plot.py [case]"""
 import os
 import sys
@@ -14,12 +15,19 @@ from species import species  # noqa: E402
 
 case = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
 s = species(case)
-fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
-style = {'small': ('tab:blue', 'small, 1.5 mm'), 'large': ('tab:red', 'large, 2.5-3 mm')}
+fig, (a, b, c) = plt.subplots(1, 3, figsize=(14, 4))
+style = {'small': ('tab:blue', 'small, 1.5 mm'), 'large': ('tab:red', 'large, 2.5-3 mm'),
+         'fines': ('tab:green', 'fines, 0.35-0.45 mm')}
 for k, v in s.items():
     colour, label = style[k]
-    a.plot(v['time'], [1000 * h for h in v['height']], color=colour, label=label)
+    if k != 'fines':
+        a.plot(v['time'], [1000 * h for h in v['height']], color=colour, label=label)
     b.plot(v['time'], [T - 273.15 for T in v['T']], color=colour, label=label)
+c.plot(s['fines']['time'], s['fines']['n'], color=style['fines'][0], label=style['fines'][1])
+c.set_xlabel('time [s]')
+c.set_ylabel('fines in the column')
+c.set_ylim(bottom=0)
+c.set_title('fines: a batch enters at 1 s, the water carries it out')
 a.set_xlabel('time [s]')
 a.set_ylabel('mean height [mm]')
 a.set_ylim(bottom=0)

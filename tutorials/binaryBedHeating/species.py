@@ -16,7 +16,7 @@ try:
 except ImportError:
     sys.exit('binaryBedHeating: no foamio.py; in a copied case, source <thermalDEMFoam>/etc/bashrc first')
 
-KINDS = ('small', 'large')      # the order of particles {} in constant/thermalDEMProperties
+KINDS = ('small', 'large', 'fines')     # the order of particles {} in constant/thermalDEMProperties
 
 
 def species(case):
