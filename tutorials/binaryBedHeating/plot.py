@@ -27,7 +27,7 @@ c.plot(s['fines']['time'], s['fines']['n'], color=style['fines'][0], label=style
 c.set_xlabel('time [s]')
 c.set_ylabel('fines in the column')
 c.set_ylim(bottom=0)
-c.set_title('fines: a batch enters at 1 s, the water carries it out')
+c.set_title('fines: in at 1 s, carried out')
 a.set_xlabel('time [s]')
 a.set_ylabel('mean height [mm]')
 a.set_ylim(bottom=0)
