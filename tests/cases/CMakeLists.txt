@@ -93,7 +93,7 @@ foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedMo
         injectionUnknownKind injectionUnknownPatch injectionWallPatch injectionRateZero
         injectionEndBeforeStart injectionMissingRate injectionUnknownType
         injectionMisspeltKeyword injectionTimeBeforeStart injectionPointOutsideMesh
-        kindWithoutPositions)
+        kindWithoutPositions injectionIntoFrozenBed)
     thermalDEM_add_case_test(badInput.${variant}
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
 endforeach()

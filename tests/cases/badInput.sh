@@ -390,6 +390,16 @@ injectionTimeBeforeStart|injectionPointOutsideMesh)
         expect=("injection batch positionsFile batch: entry 1, centre (0.006 0.006 0.07)" "is outside the mesh")
     fi
     expect+=("thermalDEMProperties") ;;
+injectionIntoFrozenBed)
+    # a frozen bed with an injection: the injected particles would hang where they enter
+    python3 - $props <<'PY2'
+import sys
+f = sys.argv[1]
+s = open(f).read()
+s = s.replace('particles\n{\n', 'particles\n{\n    frozen yes;\n', 1)
+open(f, 'w').write(s + 'injection\n{\n    feed { type patch; kind particles; patch outlet; rate 1000; }\n}\n')
+PY2
+    expect=("injection is given but particles {} has frozen yes" "set frozen no" "thermalDEMProperties") ;;
 kindWithoutPositions)
     # a kind with neither fill nor positionsFile that no injection names
     sed -i 's/^    positionsFile particlePositions;$//' $props

@@ -235,6 +235,13 @@ void Foam::thermalDEMCloud::buildSystem()
             )
         );
         const wordList injected = injectedKinds(d);
+        if (settings_.frozen && injection_->any())
+        {
+            FatalIOErrorInFunction(d.subDict("injection"))
+                << "injection is given but particles {} has frozen yes: a frozen bed does not"
+                << " move, so injected particles would hang where they enter" << nl
+                << "    Remove injection, or set frozen no" << nl << exit(FatalIOError);
+        }
         const autoPtr<cloudIO::restartState> restart =
             addParticles(mesh_, kinds_, injected, settings_.cloudName, *locator_, *sys_);
         // the stability report and the skin cover the sizes that may be injected
