@@ -67,8 +67,10 @@ namespace {
 const double inf = std::numeric_limits<double>::infinity();
 
 // Largest expected impact speed: the given one, or twice the fastest particle plus the free
-// fall over the bed height plus the fastest fluid [m/s].
-double expectedImpactSpeed(const Particles& p, const DEMSettings& s)
+// fall over the bed height plus the fastest fluid, and at least the speed of any particles
+// expected to be added [m/s] (an empty start fed by injection has only those).
+double expectedImpactSpeed(const Particles& p, const DEMSettings& s,
+                           const std::vector<ExpectedParticles>& expected)
 {
     double v = s.maxImpactSpeed;
     if (!(v <= 0)) return v;
@@ -86,6 +88,7 @@ double expectedImpactSpeed(const Particles& p, const DEMSettings& s)
     }
     const double H = n ? hi - lo + 2 * rmax : 0;
     v = 2 * vmax + std::sqrt(2 * g * H) + umax;
+    for (const ExpectedParticles& e : expected) v = std::max(v, e.speed);
     return v > 0 ? v : 1e-3;
 }
 }
@@ -102,7 +105,7 @@ StabilityReport assessStability(const Particles& p, const MaterialTable& mats,
         throw InputError("DEM settings", "dt", str(s.dt),
                          "a finite value > 0 [s], or 0 for the advisor's limit");
     const std::size_t n = p.nOwned;
-    const double v = expectedImpactSpeed(p, s);
+    const double v = expectedImpactSpeed(p, s, expected);
     r.impactSpeed = v;
     r.rayleigh = r.contactDuration = r.thermalExplicit = r.thermalConduction = inf;
     r.dragRelaxation = inf;

@@ -68,6 +68,7 @@ struct ExpectedParticles
 {
     int material = 0;
     double rMin = 0, rMax = 0;  // [m], 0 < rMin <= rMax
+    double speed = 0;           // the largest speed they may hit something at [m/s], >= 0
 };
 
 // The report for the owned particles of p as they are now (coupling fields included), with

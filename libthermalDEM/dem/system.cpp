@@ -47,7 +47,7 @@ std::int64_t System::append(const ParticleInit& q, bool ghost)
     return c.gid;
 }
 
-void System::expectParticles(int material, double rMin, double rMax)
+void System::expectParticles(int material, double rMin, double rMax, double speed)
 {
     if (material < 0 || material >= mats_.size())
         throw InputError("expected particles", "material", str(material),
@@ -55,7 +55,9 @@ void System::expectParticles(int material, double rMin, double rMax)
     if (!(std::isfinite(rMin) && rMin > 0 && std::isfinite(rMax) && rMax >= rMin))
         throw InputError("expected particles", "radii", str(rMin) + " " + str(rMax),
                          "finite radii 0 < rMin <= rMax [m]");
-    expected_.push_back({material, rMin, rMax});
+    if (!(std::isfinite(speed) && speed >= 0))
+        throw InputError("expected particles", "speed", str(speed), "a finite value >= 0 [m/s]");
+    expected_.push_back({material, rMin, rMax, speed});
 }
 
 int System::addWall(const PlaneWall& w)

@@ -54,8 +54,9 @@ public:
     int addWall(const PlaneWall& w);
     int addWall(const TriangleWall& w);
     // Particles of this material and radii [m] that may be added later (e.g. injected): the
-    // stability report and the default skin cover them. Before initialise().
-    void expectParticles(int material, double rMin, double rMax);
+    // stability report and the default skin cover them; speed [m/s] is the largest they may
+    // hit something at (it bounds the estimated impact speed from below). Before initialise().
+    void expectParticles(int material, double rMin, double rMax, double speed = 0);
     // Validate input, compute the stability report, build the lists and the initial forces.
     // Settings dt 0: dt becomes the report's dtLimit (the largest step the advisor accepts).
     void initialise();

@@ -93,7 +93,8 @@ foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedMo
         injectionUnknownKind injectionUnknownPatch injectionWallPatch injectionRateZero
         injectionEndBeforeStart injectionMissingRate injectionUnknownType
         injectionMisspeltKeyword injectionTimeBeforeStart injectionPointOutsideMesh
-        kindWithoutPositions injectionIntoFrozenBed)
+        kindWithoutPositions injectionIntoFrozenBed duplicateMaterial fillAndPositionsFile
+        tableWithNormalCoeffs restartAddedKindWithFill)
     thermalDEM_add_case_test(badInput.${variant}
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
 endforeach()
@@ -105,7 +106,8 @@ set_tests_properties(badInput.diskFull PROPERTIES SKIP_RETURN_CODE 77)
 # outside the mesh named by its id; a restart field missing on one rank; a sub-dictionary's
 # error naming the file
 foreach(variant restartOneRankCloudMissing particleOutsideMeshParallel
-        restartOneRankAlphaMissing subDictionaryErrorParallel libraryErrorInRunParallel)
+        restartOneRankAlphaMissing subDictionaryErrorParallel libraryErrorInRunParallel
+        duplicateMaterialParallel)
     thermalDEM_add_case_test(badInput.${variant} PROCS 2
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
 endforeach()

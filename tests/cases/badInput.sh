@@ -390,6 +390,15 @@ injectionTimeBeforeStart|injectionPointOutsideMesh)
         expect=("injection batch positionsFile batch: entry 1, centre (0.006 0.006 0.07)" "is outside the mesh")
     fi
     expect+=("thermalDEMProperties") ;;
+duplicateMaterial)
+    # the same name twice: OpenFOAM would merge the two (the later E wins), silently
+    sed -i 's/^    aluminium { E 6.9e7;\(.*\)$/    aluminium { E 6.9e7;\1\n    aluminium { E 2e6;\1/' $props
+    [ "$(grep -c '^    aluminium {' $props)" = 2 ] || { echo "FAIL: no second material (vacuous)"; exit 1; }
+    expect=("duplicate entry: aluminium" "thermalDEMProperties") ;;
+duplicateMaterialParallel)
+    np=2
+    sed -i 's/^    aluminium { E 6.9e7;\(.*\)$/    aluminium { E 6.9e7;\1\n    aluminium { E 2e6;\1/' $props
+    expect=("duplicate entry: aluminium" "thermalDEMProperties") ;;
 injectionIntoFrozenBed)
     # a frozen bed with an injection: the injected particles would hang where they enter
     python3 - $props <<'PY2'
@@ -400,6 +409,35 @@ s = s.replace('particles\n{\n', 'particles\n{\n    frozen yes;\n', 1)
 open(f, 'w').write(s + 'injection\n{\n    feed { type patch; kind particles; patch outlet; rate 1000; }\n}\n')
 PY2
     expect=("injection is given but particles {} has frozen yes" "set frozen no" "thermalDEMProperties") ;;
+fillAndPositionsFile)
+    # one kind with both a fill and a positions file: one of them would be ignored
+    sed -i 's/^    positionsFile particlePositions;$/&\n    fill { min (0 0 0); max (0.01 0.01 0.01); number 5; }/' $props
+    grep -q "fill {" $props || { echo "FAIL: no fill added (vacuous)"; exit 1; }
+    expect=("particles particles has both fill and positionsFile (positionsFile particlePositions)"
+            "expected one of them" "thermalDEMProperties") ;;
+tableWithNormalCoeffs)
+    # the coefficients of a law not chosen beside sizeDistribution table: they would be ignored
+    sed -i 's/^    d             0.0015;$/    sizeDistribution table; tableCoeffs { points ((0.0014 0) (0.0016 1)); }\n    normalCoeffs { mean 0.0015; sd 1e-4; min 0.0014; max 0.0016; }/' $props
+    grep -q "normalCoeffs" $props || { echo "FAIL: no normalCoeffs added (vacuous)"; exit 1; }
+    expect=("normalCoeffs is given but sizeDistribution is table" "its coefficients would be ignored"
+            "thermalDEMProperties") ;;
+restartAddedKindWithFill)
+    # a kind added at a restart (after the written one) with a fill of its own: the fill
+    # would not be placed
+    prerun
+    python3 - $props <<'PY2'
+import sys
+f = sys.argv[1]
+s = open(f).read()
+a = s.index('particles\n{'); b = s.index('}', a)
+body = s[s.index('{', a) + 1:b]
+s = (s[:a] + 'particles\n{\n    particles\n    {' + body + '    }\n'
+     + '    extra { material aluminium; d 0.0015; T 298.15;'
+     + ' fill { min (0 0 0); max (0.01 0.01 0.01); number 5; } }\n}' + s[b + 1:])
+open(f, 'w').write(s)
+PY2
+    expect=("particles extra fill: the kind is new at the restart from t = 0.002"
+            "(particles)" "enters by injection only" "thermalDEMProperties") ;;
 kindWithoutPositions)
     # a kind with neither fill nor positionsFile that no injection names
     sed -i 's/^    positionsFile particlePositions;$//' $props

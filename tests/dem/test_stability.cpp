@@ -262,3 +262,37 @@ TEST(Stability, crossMaterialPairOfUnequalSpheresBindsTheContactTime)
     EXPECT_LT(advised, measured * 1.01);
     EXPECT_GT(advised, measured * 0.95);     // and not far below it (the bound is the pair's)
 }
+
+// An empty start fed by injection: with the impact speed estimated (maxImpactSpeed 0) there
+// is no particle to estimate it from, and the speed the injected ones may bring must bound
+// it. Two 1 mm spheres expected at 1 m/s: the advisor's contact time is checked against the
+// measured duration of their impact at 1 m/s (run at 1/2000 of it; Hertz, Johnson 1985,
+// Contact Mechanics, sec. 11.4), within +1 % / -5 %. Without the expected speed the
+// estimate fell back to 1e-3 m/s, a contact time 1000^(1/5) = 4x too long.
+TEST(Stability, emptyStartTakesTheSpeedOfParticlesExpected)
+{
+    MaterialTable mats;
+    mats.add(material("soft", 1e7, 0.3, 2500));
+    DEMSettings s = quietSettings(0);
+    s.maxImpactSpeed = 0;
+    System empty(mats, s);
+    empty.expectParticles(0, 1e-3, 1e-3, 1.0);
+    empty.initialise();
+    EXPECT_NEAR(empty.stability().impactSpeed, 1.0, 1e-12);
+    const double advised = empty.stability().contactDuration;
+
+    DEMSettings sr = quietSettings(advised / 2000);
+    sr.maxImpactSpeed = 1.0;
+    System run(mats, sr);
+    ParticleInit a, b;
+    a.radius = b.radius = 1e-3;
+    a.x = {-(1e-3 + 1e-7), 0, 0};
+    b.x = {1e-3, 0, 0};
+    a.v = {1.0, 0, 0};
+    run.addParticle(a);
+    run.addParticle(b);
+    const double measured = runImpact(run).duration;
+    EXPECT_LT(advised, measured * 1.01);
+    EXPECT_GT(advised, measured * 0.95);
+    EXPECT_THROW(empty.expectParticles(0, 1e-3, 1e-3, -1), InputError);
+}

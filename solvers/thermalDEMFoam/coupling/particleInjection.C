@@ -135,6 +135,33 @@ bool Foam::particleInjection::clearOfWalls(const point& x, scalar r) const
 }
 
 
+Foam::scalar Foam::particleInjection::impactSpeed(label k, const vector& g) const
+{
+    scalar u = -1;
+    for (const injectionSource& src : sources_)
+    {
+        if (src.kind() == k) u = max(u, mag(src.U()));
+    }
+    if (u < 0) return 0;
+    const scalar gMag = mag(g);
+    scalar H = 0;
+    if (gMag > 0)
+    {
+        const boundBox& bb = mesh_.bounds();
+        const vector gh = g/gMag;
+        scalar lo = GREAT, hi = -GREAT;
+        const pointField corners(bb.points());
+        for (const point& c : corners)
+        {
+            lo = min(lo, c & gh);
+            hi = max(hi, c & gh);
+        }
+        H = hi - lo;
+    }
+    return u + Foam::sqrt(2*gMag*H);
+}
+
+
 void Foam::particleInjection::setUp()
 {
     if (!any()) return;

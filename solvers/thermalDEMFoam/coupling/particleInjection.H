@@ -94,6 +94,11 @@ public:
 
     bool any() const { return !sources_.empty(); }
 
+    //- The largest speed an injected particle of kind k may hit something at [m/s]: the
+    //  fastest entry of that kind plus the free fall over the mesh's height along g (they
+    //  may enter anywhere); 0 when no entry injects kind k
+    scalar impactSpeed(label k, const vector& g) const;
+
     //- After the particles of the start are added: ids go on after theirs (collective)
     void setUp();
 

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <sstream>
 
 namespace
 {
@@ -64,6 +65,27 @@ thermalDEM::SizeDistribution readSize(const dictionary& kd, keywordReader& r)
     {
         if (hasD) return thermalDEM::SizeDistribution::fixed(positive(kd, r, "d", "[m]"));
         const word law = kd.get<word>("sizeDistribution");
+        // the coefficients of a law not chosen would be ignored: refused (selectModel does
+        // this for the others; table's points are no scalars, so it is read here)
+        wordList laws;
+        for (const std::string& l : thermalDEM::sizeDistributions().toc()) laws.append(l);
+        if (!laws.found(law))
+        {
+            FatalIOErrorInFunction(kd)
+                << "Unknown sizeDistribution " << law << nl
+                << "    Valid sizeDistributions are: " << laws << nl << exit(FatalIOError);
+        }
+        for (const word& other : laws)
+        {
+            if (other != law && kd.found(other + "Coeffs"))
+            {
+                FatalIOErrorInFunction(kd)
+                    << other << "Coeffs is given but sizeDistribution is " << law
+                    << ": its coefficients would be ignored" << nl
+                    << "    Remove " << other << "Coeffs or set sizeDistribution " << other
+                    << nl << exit(FatalIOError);
+            }
+        }
         if (law != "table")
         {
             const auto m = selectModel(kd, "sizeDistribution", thermalDEM::sizeDistributions());
@@ -77,8 +99,13 @@ thermalDEM::SizeDistribution readSize(const dictionary& kd, keywordReader& r)
         {
             pts.emplace_back(p.first(), p.second());
         }
-        r.add("sizeDistribution", word("table"), true);
-        return thermalDEM::SizeDistribution::table(std::move(pts));
+        auto table = thermalDEM::SizeDistribution::table(pts);
+        std::ostringstream log;
+        log << "table, tableCoeffs { points (";
+        for (const auto& p : pts) log << " (" << p.first << " " << p.second << ")";
+        log << " ); }";
+        r.add("sizeDistribution", log.str(), true);
+        return table;
     }
     catch (const thermalDEM::InputError& e)
     {

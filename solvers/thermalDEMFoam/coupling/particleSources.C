@@ -329,7 +329,8 @@ particleSet fillRegion
     keywordReader kr(fd, propertiesKeywords::fill());
     const label n = kr.get<label>("number");
     const label seed = kr.get<label>("seed");
-    Info<< "thermalDEM: particles.fill: " << kr.str().c_str() << nl;
+    Info<< "thermalDEM: particles" << (kind.name == "particles" ? "" : " " + kind.name)
+        << ".fill: " << kr.str().c_str() << nl;
     if (n < 1)
     {
         FatalIOErrorInFunction(fd)
@@ -412,7 +413,9 @@ particleSet fillRegion
             << "    Random filling jams near a solid fraction of 0.3: use a larger box"
             << " and let the particles settle" << nl << exit(FatalIOError);
     }
-    Info<< "thermalDEM: filled " << n << " particles at random into the box" << nl;
+    Info<< "thermalDEM: filled " << n << " particles"
+        << (kind.name == "particles" ? "" : " of " + kind.name) << " at random into the box"
+        << nl;
     particleSet s;
     s.x = vectorField(std::move(placed));
     s.d = d;
@@ -463,6 +466,24 @@ void requireWrittenKinds(const fvMesh& mesh, const word& cloudName, const List<p
             << " has " << now << nl
             << "    Keep the kinds' names and order of the run that wrote it (a kind may be"
             << " added after them)" << nl << exit(FatalError);
+    }
+    // A kind added after the written ones enters by injection only: a fill or positions file
+    // of its own would not be placed at a restart, and is refused rather than ignored
+    for (label k = written.size(); k < kinds.size(); ++k)
+    {
+        const dictionary& kd = *kinds[k].dict;
+        const word src = kd.found("fill") ? "fill" : "positionsFile";
+        if (kd.found(src))
+        {
+            FatalIOErrorInFunction(kd)
+                << "particles " << kinds[k].name << " " << src << ": the kind is new at the"
+                << " restart from t = " << mesh.time().timeName() << " (the cloud " << cloudName
+                << " was written with " << written << "), and its " << src << " would not"
+                << " be placed" << nl
+                << "    A kind added at a restart enters by injection only: remove its " << src
+                << " and name it in injection {}, or start the case again from its first time"
+                << nl << exit(FatalIOError);
+        }
     }
 }
 
@@ -529,6 +550,15 @@ Foam::autoPtr<Foam::cloudIO::restartState> Foam::addParticles
                 Info<< "thermalDEM: particles " << kind.name << ": " << kind.log.c_str()
                     << ", injected only" << nl;
                 continue;
+            }
+            if (kd.found("fill") && kd.found("positionsFile"))
+            {
+                FatalIOErrorInFunction(kd)
+                    << "particles " << kind.name << " has both fill and positionsFile"
+                    << " (positionsFile " << kd.get<word>("positionsFile") << "); expected one"
+                    << " of them" << nl
+                    << "    For particles from both, make two kinds of the same material"
+                    << nl << exit(FatalIOError);
             }
             if (kd.found("fill"))
             {

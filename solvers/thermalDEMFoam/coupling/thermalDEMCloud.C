@@ -1,4 +1,5 @@
 #include "thermalDEMCloud.H"
+#include "IFstream.H"
 #include "cloudIO.H"
 #include "demWalls.H"
 #include "particleSources.H"
@@ -73,6 +74,30 @@ void nameAfterFile(Foam::dictionary& dict, const Foam::fileName& name)
     }
 }
 
+
+// A keyword given twice in the file (two kinds, materials, walls or injections of one name)
+// stops the run: OpenFOAM's reading merges the two sub-dictionaries, or keeps the last value,
+// silently. The file is read again (on the master, which reads it) with duplicates an error.
+void refuseDuplicateKeywords(const Foam::IOdictionary& dict)
+{
+    using namespace Foam;
+    if (!Pstream::master()) return;
+    // the file the dictionary was read from: the case's own, or (a decomposed case) the
+    // undecomposed case's constant/, which the ranks share
+    fileName file = dict.localFilePath(dict.type());
+    if (file.empty()) file = dict.globalFilePath(dict.type());
+    IFstream is(file);
+    if (!is.good()) return;
+    IOobject header(dict);
+    header.readHeader(is);
+    const entry::inputMode mode = entry::globalInputMode;
+    entry::globalInputMode = entry::inputMode::ERROR;
+    dictionary check;
+    check.name() = is.name();
+    check.read(is);
+    entry::globalInputMode = mode;
+}
+
 } // namespace
 
 
@@ -139,6 +164,7 @@ Foam::thermalDEMCloud::thermalDEMCloud
             )
         )
     );
+    refuseDuplicateKeywords(dict_());
     nameAfterFile(dict_(), mesh_.time().globalPath()/mesh_.time().constant()/dict_->name());
     // Every input error the library finds while the cloud is set up (a model coefficient out
     // of range, a particle or material value it cannot take) stops here, naming the file
@@ -245,10 +271,14 @@ void Foam::thermalDEMCloud::buildSystem()
         const autoPtr<cloudIO::restartState> restart =
             addParticles(mesh_, kinds_, injected, settings_.cloudName, *locator_, *sys_);
         // the stability report and the skin cover the sizes that may be injected
-        for (const particleKind& k : kinds_)
+        forAll(kinds_, k)
         {
-            if (!injected.found(k.name)) continue;
-            sys_->expectParticles(k.material, 0.5*k.size.smallest(), 0.5*k.size.largest());
+            if (!injected.found(kinds_[k].name)) continue;
+            sys_->expectParticles
+            (
+                kinds_[k].material, 0.5*kinds_[k].size.smallest(), 0.5*kinds_[k].size.largest(),
+                injection_->impactSpeed(k, g_)
+            );
         }
         injection_->setUp();
         // the ghost layer is as wide as the largest particle of any kind needs, injected too
