@@ -11,23 +11,28 @@ matplotlib.use('Agg')
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from species import species  # noqa: E402
+from species import injected, species  # noqa: E402
 
 case = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
 s = species(case)
 fig, (a, b, c) = plt.subplots(1, 3, figsize=(14, 4))
 style = {'small': ('tab:blue', 'small, 1.5 mm'), 'large': ('tab:red', 'large, 2.5-3 mm'),
          'fines': ('tab:green', 'fines, 0.35-0.45 mm')}
+entered = injected(case)     # the kinds that enter during the run, and when
 for k, v in s.items():
-    colour, label = style[k]
-    if k != 'fines':
+    colour, label = style.get(k, (None, k))
+    if k not in entered:
         a.plot(v['time'], [1000 * h for h in v['height']], color=colour, label=label)
     b.plot(v['time'], [T - 273.15 for T in v['T']], color=colour, label=label)
-c.plot(s['fines']['time'], s['fines']['n'], color=style['fines'][0], label=style['fines'][1])
+for k, t0 in entered.items():
+    v = s.get(k, {'time': [], 'n': []})
+    colour, label = style.get(k, (None, k))
+    c.plot(v['time'], v['n'], color=colour, marker='o', label=label)
+    c.set_title('%s: in at %g s, carried out' % (k, t0))
+c.legend(loc='best')
 c.set_xlabel('time [s]')
-c.set_ylabel('fines in the column')
+c.set_ylabel('injected particles in the column')
 c.set_ylim(bottom=0)
-c.set_title('fines: in at 1 s, carried out')
 a.set_xlabel('time [s]')
 a.set_ylabel('mean height [mm]')
 a.set_ylim(bottom=0)
