@@ -52,6 +52,19 @@ else:
 open(f, 'w').write(s)
 PY2
 }
+# the one-kind particles {} made the kind <name> of particles { <name> { ... } <more> }
+asKind() {
+    python3 - "$props" "$1" "${2:-}" <<'PY2'
+import sys
+f, name, more = sys.argv[1:4]
+s = open(f).read()
+a = s.index('particles\n{'); b = s.index('}', a)
+body = s[s.index('{', a) + 1:b]
+s = (s[:a] + 'particles\n{\n    %s\n    {' % name + body + '    }\n'
+     + ('    %s\n' % more if more else '') + '}' + s[b + 1:])
+open(f, 'w').write(s)
+PY2
+}
 case $variant in
 misspeltKeyword)
     sed -i 's/^demDeltaT /demDeltT /' $props
@@ -305,15 +318,7 @@ restartWithoutCloudOrMarker)
 restartOtherKinds)
     # written with the one kind "particles"; restarted with the same particles as kind "bed"
     prerun
-    python3 - $props <<'PY2'
-import sys
-f = sys.argv[1]
-s = open(f).read()
-a = s.index('particles\n{'); b = s.index('}', a)
-body = s[s.index('{', a) + 1:b]
-s = s[:a] + 'particles\n{\n    bed\n    {' + body + '    }\n}' + s[b + 1:]
-open(f, 'w').write(s)
-PY2
+    asKind bed
     expect=("was written with the particle kinds" "(particles)" "(bed)" "Keep the kinds' names and order") ;;
 restartWithoutExactPositions)
     prerun; rm $cloud/position
@@ -425,17 +430,7 @@ restartAddedKindWithFill)
     # a kind added at a restart (after the written one) with a fill of its own: the fill
     # would not be placed
     prerun
-    python3 - $props <<'PY2'
-import sys
-f = sys.argv[1]
-s = open(f).read()
-a = s.index('particles\n{'); b = s.index('}', a)
-body = s[s.index('{', a) + 1:b]
-s = (s[:a] + 'particles\n{\n    particles\n    {' + body + '    }\n'
-     + '    extra { material aluminium; d 0.0015; T 298.15;'
-     + ' fill { min (0 0 0); max (0.01 0.01 0.01); number 5; } }\n}' + s[b + 1:])
-open(f, 'w').write(s)
-PY2
+    asKind particles "extra { material aluminium; d 0.0015; T 298.15; fill { min (0 0 0); max (0.01 0.01 0.01); number 5; } }"
     expect=("particles extra fill: the kind is new at the restart from t = 0.002"
             "(particles)" "enters by injection only" "thermalDEMProperties") ;;
 kindWithoutPositions)
