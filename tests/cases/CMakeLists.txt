@@ -50,6 +50,8 @@ thermalDEM_add_case_test(injectingBed.parallel PROCS 2
     COMMAND ${cases}/injectingBed/run.sh ${work}/injectingBed.parallel parallel)
 thermalDEM_add_case_test(injectingBed.restart
     COMMAND ${cases}/injectingBed/run.sh ${work}/injectingBed.restart restart)
+thermalDEM_add_case_test(injectingBed.restartEmptyAuto
+    COMMAND ${cases}/injectingBed/run.sh ${work}/injectingBed.restartEmptyAuto restartEmptyAuto)
 thermalDEM_add_case_test(injectingBed.restartParallel PROCS 2
     COMMAND ${cases}/injectingBed/run.sh ${work}/injectingBed.restartParallel restartParallel)
 

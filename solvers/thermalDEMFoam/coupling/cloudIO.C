@@ -157,6 +157,8 @@ void Foam::cloudIO::writeParticles
     );
     marker.add("nParticles", returnReduce(np, sumOp<label>()));
     marker.add("kinds", kindNames);
+    // the estimated impact speed is kept over a restart (it sets demDeltaT auto's step)
+    marker.add("impactSpeed", sys.stability().impactSpeed);
     if (!injection.empty()) marker.add("injection", injection);
     const fullPrecision digits;     // the injection's carried fraction and deferred centres
     writeOrStop(time, marker.objectPath(), [&]() { return marker.regIOobject::write(); });
@@ -193,6 +195,23 @@ Foam::wordList Foam::cloudIO::writtenKinds(const fvMesh& mesh, const word& cloud
     }
     Pstream::scatter(names);
     return names;
+}
+
+
+Foam::scalar Foam::cloudIO::writtenImpactSpeed(const fvMesh& mesh, const word& cloudName)
+{
+    IOobject io
+    (
+        cloudName, mesh.time().timeName(), "uniform", mesh,
+        IOobject::MUST_READ, IOobject::NO_WRITE, false
+    );
+    scalar v = -1;
+    if (io.typeHeaderOk<IOdictionary>(true))
+    {
+        IOdictionary(io).readIfPresent("impactSpeed", v);
+    }
+    return v;       // each rank's own: each assessed its own particles
+
 }
 
 

@@ -64,6 +64,10 @@ label writtenParticles(const fvMesh& mesh, const word& cloudName);
 //  record), empty when it was written before kinds were kept
 wordList writtenKinds(const fvMesh& mesh, const word& cloudName);
 
+//- The impact speed [m/s] at which the run that wrote the cloud at the start time assessed
+//  this rank's DEM step limit (the same record, this rank's), -1 when it was not kept
+scalar writtenImpactSpeed(const fvMesh& mesh, const word& cloudName);
+
 //- The injection's state the cloud at the start time was written with (the same record;
 //  the master's, on every rank), empty when there is none
 dictionary writtenInjection(const fvMesh& mesh, const word& cloudName);

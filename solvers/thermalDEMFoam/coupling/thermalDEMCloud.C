@@ -241,6 +241,21 @@ void Foam::thermalDEMCloud::buildSystem()
         halo_->refresh();
     };
 
+    // An estimated impact speed (maxImpactSpeed 0) is the estimate of the run's start, kept
+    // over restarts: estimated again from the particles of a later time it would differ, and
+    // with it the DEM step of demDeltaT auto (a restart would not continue the run exactly)
+    if (!(s.maxImpactSpeed > 0))
+    {
+        const scalar v = cloudIO::writtenImpactSpeed(mesh_, settings_.cloudName);
+        if (v > 0)
+        {
+            s.maxImpactSpeed = v;
+            Info<< "thermalDEM: maxImpactSpeed 0 (estimated): " << v << " m/s on the master,"
+                << " the impact speed of the run that wrote t = " << mesh_.time().timeName()
+                << ", kept" << nl;
+        }
+    }
+
     try
     {
         sys_.reset(new thermalDEM::System(settings_.materials, s));

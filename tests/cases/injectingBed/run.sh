@@ -11,6 +11,11 @@
 #              stream running across the restart and a candidate deferred at 0.05 s: every
 #              cloud file and the cloud's marker (the injection's state) identical at 0.1 s
 #   restartParallel   the same on 2 ranks, each processor's files
+#   restartEmptyAuto  restart, from an empty start (the bed's fill removed: only injected
+#              particles) with demDeltaT auto and the impact speed estimated
+#              (maxImpactSpeed 0): the estimate of the start, kept over the restart, gives
+#              the same DEM step (estimated again from the particles at 0.05 s it was 5 %
+#              shorter, and the restart not exact)
 #   run.sh <workdir> serial|parallel|restart|restartParallel
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -28,6 +33,13 @@ solve() {  # solve <np> <log>
     if [ "$1" = 1 ]; then thermalDEMFoam > "$2" 2>&1 || { tail -30 "$2"; exit 1; }
     else mpirun -np "$1" thermalDEMFoam -parallel > "$2" 2>&1 || { tail -30 "$2"; exit 1; }; fi
 }
+if [ $mode = restartEmptyAuto ]; then
+    p=constant/thermalDEMProperties
+    sed -i '/^        fill { min (0 0 0.012)/d; s/^demDeltaT .*/demDeltaT       auto;/;
+            s/^maxImpactSpeed .*/maxImpactSpeed  0;/' $p
+    grep -q "fill {" $p && { echo "FAIL: the bed's fill is still there (vacuous)"; exit 1; }
+    mode=restart
+fi
 case $mode in
 serial)
     solve 1 log.thermalDEMFoam
@@ -84,6 +96,14 @@ restart|restartParallel)
     [ "${deferred:-0}" -gt 0 ] || { echo "FAIL: none deferred at the restart (vacuous)"; status=1; }
     grep -q "injected in the step to t = 0.051 " $r/log.second \
         || { echo "FAIL: the stream did not run on after the restart"; status=1; }
+    if grep -q "^maxImpactSpeed  0;" constant/thermalDEMProperties; then
+        grep -q "the impact speed of the run that wrote t = 0.05, kept" $r/log.second \
+            || { echo "FAIL: the restart did not keep the start's impact speed"; status=1; }
+        a=$(grep "thermalDEM: steps:" log.thermalDEMFoam | head -1)
+        b=$(grep "thermalDEM: steps:" $r/log.second | head -1)
+        echo "DEM steps: uninterrupted '$a', restarted '$b'"
+        [ "$a" = "$b" ] || { echo "FAIL: the restart chose another DEM step"; status=1; }
+    fi
     rm -rf $r
     [ $status = 0 ] && echo "PASS: bit for bit across the restart"
     exit $status ;;
