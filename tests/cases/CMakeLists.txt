@@ -133,6 +133,8 @@ thermalDEM_add_case_test(restart.kinds.parallel PROCS 2
     COMMAND ${cases}/restart.sh ${work}/restart.kinds.parallel parallel binaryFill)
 # the fill of those two kinds as placed: counts, no overlap, the sizes' laws
 thermalDEM_add_case_test(binaryFill COMMAND ${cases}/binaryFill/run.sh ${work}/binaryFill)
+thermalDEM_add_case_test(binaryFill.parallel PROCS 2
+    COMMAND ${cases}/binaryFill/run.sh ${work}/binaryFill.parallel parallel)
 # ... and decomposed on 2 ranks, restarted from the processor directories
 thermalDEM_add_case_test(restart.parallel PROCS 2
     COMMAND ${cases}/restart.sh ${work}/restart.parallel parallel)

@@ -361,11 +361,11 @@ particleSet fillRegion
     DynamicList<point> placed(n);
     const label maxTries = 1000*n;
     label tries = 0;
-    // In parallel a candidate is in the mesh when some rank's cells hold it: candidates are
-    // drawn in chunks and tested by every rank at once. This branch stays: the serial draw
-    // below takes the three numbers in the order the compiler evaluates point's arguments
-    // (GCC: z, y, x), the chunked draw in x, y, z, so the two give different beds; one code
-    // path would change the bed of one of them.
+    // Candidates are drawn in chunks, and in parallel a candidate is in the mesh when some
+    // rank's cells hold it (every rank tests the chunk at once). Every rank draws the whole
+    // sequence and keeps every sphere, so the bed is the same on any number of ranks. Each
+    // candidate takes three numbers, for z, y and x in that order (the order of the serial
+    // draw of earlier versions, whose beds are kept).
     const bool par = Pstream::parRun();
     const label chunk = par ? 4096 : 1;
     List<point> cand;
@@ -373,13 +373,13 @@ particleSet fillRegion
     label next = 0;
     while (placed.size() < n && tries++ < maxTries)
     {
-        if (par && next == cand.size())
+        if (next == cand.size())
         {
             cand.setSize(chunk);
             inMesh.setSize(chunk);
             forAll(cand, k)
             {
-                const scalar a = uniform(), b = uniform(), c = uniform();
+                const scalar c = uniform(), b = uniform(), a = uniform();
                 cand[k] = point
                 (
                     lo.x() + (hi.x() - lo.x())*a,
@@ -388,19 +388,17 @@ particleSet fillRegion
                 );
                 inMesh[k] = locator.treeFindCell(cand[k]) >= 0;
             }
-            Pstream::listCombineGather(inMesh, orEqOp<bool>());
-            Pstream::listCombineScatter(inMesh);
+            if (par)
+            {
+                Pstream::listCombineGather(inMesh, orEqOp<bool>());
+                Pstream::listCombineScatter(inMesh);
+            }
             next = 0;
         }
-        const point p = par ? cand[next] : point
-        (
-            lo.x() + (hi.x() - lo.x())*uniform(),
-            lo.y() + (hi.y() - lo.y())*uniform(),
-            lo.z() + (hi.z() - lo.z())*uniform()
-        );
-        const bool inside = par ? inMesh[next++] : true;
+        const point p = cand[next];
+        const bool inside = inMesh[next++];
         const scalar rp = 0.5*d[placed.size()];
-        if (!placedAll.free(p, rp) || !inside || (!par && locator.treeFindCell(p) < 0)) continue;
+        if (!inside || !placedAll.free(p, rp)) continue;
         placedAll.add(p, rp);
         placed.append(p);
     }
