@@ -414,6 +414,13 @@ s = s.replace('particles\n{\n', 'particles\n{\n    frozen yes;\n', 1)
 open(f, 'w').write(s + 'injection\n{\n    feed { type patch; kind particles; patch outlet; rate 1000; }\n}\n')
 PY2
     expect=("injection is given but particles {} has frozen yes" "set frozen no" "thermalDEMProperties") ;;
+particleTemperatureCelsius)
+    # 80 (C meant) for the particles' T: valid in kelvin (a cryogenic bed), so warned only
+    sed -i 's/^    T             298.15;$/    T             80;/' $props
+    grep -q "^    T             80;" $props || { echo "FAIL: T not changed (vacuous)"; exit 1; }
+    warnOnly=yes
+    expect=("particles T 80 K is below 200 K: temperatures are in kelvin (80 C would be 353.15 K)"
+            "thermalDEMProperties") ;;
 fillAndPositionsFile)
     # one kind with both a fill and a positions file: one of them would be ignored
     sed -i 's/^    positionsFile particlePositions;$/&\n    fill { min (0 0 0); max (0.01 0.01 0.01); number 5; }/' $props

@@ -220,7 +220,11 @@ Foam::cloudSettings Foam::readCloudSettings(const dictionary& d, const vector& g
     s.exchange.drag = drag.value(drag.coeffs);
     s.exchange.nusselt =
         selectModel(d, "convectionModel", convectionLaws(), r.deflt("convectionModel")).value;
-    s.mapping = selectModel(d, "cellVoidFraction", cellMappings(), r.deflt("cellVoidFraction")).value;
+    {
+        const auto m = selectModel(d, "cellVoidFraction", cellMappings(), r.deflt("cellVoidFraction"));
+        s.mapping = m.value;
+        s.mappingName = m.name;
+    }
     const auto own =
         selectModel(d, "particleVoidFraction", particleVoidFractions(), r.deflt("particleVoidFraction"));
     s.particleVoidFraction.REV = own.value == ParticleVoidFraction::REV;

@@ -51,6 +51,7 @@ struct cloudSettings
     bool allowUnstableCoupling = false; // run on above the coupling limit (couplingLimit.H)
     exchangeModels exchange;
     thermalDEM::exchange::CellMapping mapping = nullptr;
+    word mappingName;                   // its cellVoidFraction name
     particleVoidFractionModel particleVoidFraction;
     thermalDEM::MaterialTable materials;
     thermalDEM::DEMSettings dem;   // without its log and afterDrift hooks (the cloud's)

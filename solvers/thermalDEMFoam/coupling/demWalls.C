@@ -160,6 +160,7 @@ void Foam::addDEMWalls(const fvMesh& mesh, const dictionary& dict, thermalDEM::S
                     << " expected a finite temperature > 0 [K] and at most "
                     << thermalDEM::maxTemperature << " K" << nl << exit(FatalIOError);
             }
+            warnIfNotKelvin(*wd, "wall " + pp.name(), T);
         }
         const bool plane = r.get<bool>("plane");
         Info<< "thermalDEM: wall " << pp.name() << ": " << r.str().c_str() << nl;

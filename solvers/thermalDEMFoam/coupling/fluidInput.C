@@ -1,4 +1,5 @@
 #include "fluidInput.H"
+#include "propertiesKeywords.H"
 
 #include "thermalDEM/dem/inputValidation.hpp"
 
@@ -73,6 +74,15 @@ void Foam::checkFluidTemperature(const volScalarField& T)
         }
     };
     check(T.primitiveField(), "internalField");
+    const scalar lowest = gMin(T.primitiveField());
+    if (lowest < lowTemperature)
+    {
+        WarningInFunction
+            << T.objectPath() << ": internalField holds T " << lowest << " K, below "
+            << lowTemperature << " K: temperatures are in kelvin (" << lowest << " C would be "
+            << lowest + 273.15 << " K)" << nl << "    A cryogenic fluid is valid: the run goes on"
+            << endl;
+    }
     forAll(T.boundaryField(), patchi)
     {
         check(T.boundaryField()[patchi], "patch " + T.boundaryField()[patchi].patch().name());

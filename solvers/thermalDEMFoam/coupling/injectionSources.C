@@ -120,6 +120,7 @@ Foam::injectionSource::injectionSource
                 << " value > 0 [K] and at most " << thermalDEM::maxTemperature << " K" << nl
                 << exit(FatalIOError);
         }
+        warnIfNotKelvin(d, "injection " + name, T_);
     }
     const label seed = r.get<label>("seed");
     stream_ = std::uint64_t(seed) + ((std::uint64_t(index) + 1) << 32);

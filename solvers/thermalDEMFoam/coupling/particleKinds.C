@@ -43,6 +43,7 @@ scalar temperature(const dictionary& kd, keywordReader& r)
             << "    (no solid is known to stay solid above about 4200 K, the highest melting"
             << " points, of refractory carbides)" << nl << exit(FatalIOError);
     }
+    warnIfNotKelvin(kd, kd.dictName() == "particles" ? "particles" : "particles " + kd.dictName(), T);
     return T;
 }
 

@@ -161,8 +161,9 @@ void noParticles(const dictionary& pd, const word& file, label n)
     {
         FatalIOErrorInFunction(pd)
             << "positionsFile " << file << ": constant/" << file << " holds no particle" << nl
-            << "    Give it the particles' centres, or remove constant/thermalDEMProperties"
-            << " to solve the fluid alone" << nl << exit(FatalIOError);
+            << "    Give it the particles' centres; for a kind that only enters during the"
+            << " run, remove positionsFile and name the kind in injection {}; to solve the"
+            << " fluid alone, remove constant/thermalDEMProperties" << nl << exit(FatalIOError);
     }
 }
 
@@ -329,8 +330,8 @@ particleSet fillRegion
     keywordReader kr(fd, propertiesKeywords::fill());
     const label n = kr.get<label>("number");
     const label seed = kr.get<label>("seed");
-    Info<< "thermalDEM: particles" << (kind.name == "particles" ? "" : " " + kind.name)
-        << ".fill: " << kr.str().c_str() << nl;
+    const std::string which = kind.name == "particles" ? "" : " " + kind.name;
+    Info<< "thermalDEM: particles" << which.c_str() << ".fill: " << kr.str().c_str() << nl;
     if (n < 1)
     {
         FatalIOErrorInFunction(fd)
@@ -412,8 +413,8 @@ particleSet fillRegion
             << " and let the particles settle" << nl << exit(FatalIOError);
     }
     Info<< "thermalDEM: filled " << n << " particles"
-        << (kind.name == "particles" ? "" : " of " + kind.name) << " at random into the box"
-        << nl;
+        << (kind.name == "particles" ? std::string() : " of " + kind.name).c_str()
+        << " at random into the box" << nl;
     particleSet s;
     s.x = vectorField(std::move(placed));
     s.d = d;

@@ -235,7 +235,7 @@ void Foam::checkKeywords
 {
     wordList names;
     for (const keywordInfo& k : valid.keys) names.append(k.name);
-    names.append(extra);
+    for (const word& e : extra) if (!names.found(e)) names.append(e);
     for (const entry& e : dict)
     {
         if (names.found(e.keyword())) continue;
@@ -248,4 +248,14 @@ void Foam::checkKeywords
             << "    Valid keywords of " << valid.dictionary << " are: " << sorted << nl
             << exit(FatalIOError);
     }
+}
+
+
+void Foam::warnIfNotKelvin(const dictionary& dict, const std::string& what, scalar T)
+{
+    if (!(T < lowTemperature)) return;
+    IOWarningInFunction(dict)
+        << what.c_str() << " T " << T << " K is below " << lowTemperature << " K: temperatures"
+        << " are in kelvin (" << T << " C would be " << T + 273.15 << " K)" << nl
+        << "    A cryogenic bed is valid: the run goes on" << endl;
 }

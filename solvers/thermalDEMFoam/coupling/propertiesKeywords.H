@@ -101,6 +101,7 @@ public:
         if (log_.tellp() > 0) log_ << ", ";
         OStringStream v;
         if constexpr (std::is_same_v<T, bool>) v << (value ? "yes" : "no");
+        else if constexpr (std::is_same_v<T, std::string>) v << value.c_str();   // unquoted
         else v << value;
         log_ << key << ' ' << v.str().c_str() << (given ? "" : " (default)");
     }
@@ -108,6 +109,15 @@ public:
     std::string str() const { return log_.str(); }
 };
 
+
+//- Warn (IOWarning naming the file and line) when a temperature given is below
+//  lowTemperature: more likely degrees Celsius typed for kelvin than a cryogenic bed, which
+//  is valid, so the run goes on. what names the entry ("particles small", "wall inlet").
+void warnIfNotKelvin(const dictionary& dict, const std::string& what, scalar T);
+
+//- Below this a given temperature is warned about [K] (liquid nitrogen boils at 77 K, dry
+//  ice sublimes at 195 K; water, the usual fluid here, freezes at 273 K)
+constexpr scalar lowTemperature = 200;
 
 //- Stop (FatalIOError) on the first keyword of dict that is not in valid nor in extra,
 //  naming the nearest valid keyword (edit distance) and the valid ones

@@ -448,12 +448,16 @@ void Foam::thermalDEMCloud::voidFraction()
         const point at = low.cell >= 0 ? mesh_.C()[low.cell] : point::zero;
         const scalar alphaMin = settings_.alphaMin;
         const word t = mesh_.time().timeName();
+        const std::string remedy = settings_.mappingName == "divided"
+          ? "Use larger cells (cells several particle diameters wide), or a lower alphaMin"
+            " if the packing is real. "
+          : "Use larger cells or cellVoidFraction divided. ";
         stop_.request(FUNCTION_NAME, [=](Ostream& os)
         {
             os  << "fluid fraction " << lowest << " (on this rank " << low.alpha << " in cell "
                 << low.cell << " at " << at << ") is below alphaMin " << alphaMin
                 << " (constant/thermalDEMProperties) at t = " << t << nl
-                << "    Use larger cells or cellVoidFraction divided. ";
+                << "    " << remedy.c_str();
         });
     }
 }
