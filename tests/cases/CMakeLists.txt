@@ -96,7 +96,8 @@ foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedMo
         injectionEndBeforeStart injectionMissingRate injectionUnknownType
         injectionMisspeltKeyword injectionTimeBeforeStart injectionPointOutsideMesh
         kindWithoutPositions injectionIntoFrozenBed duplicateMaterial fillAndPositionsFile
-        tableWithNormalCoeffs restartAddedKindWithFill particleTemperatureCelsius)
+        tableWithNormalCoeffs restartAddedKindWithFill particleTemperatureCelsius
+        injectionAfterEnd)
     thermalDEM_add_case_test(badInput.${variant}
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
 endforeach()

@@ -395,6 +395,12 @@ injectionTimeBeforeStart|injectionPointOutsideMesh)
         expect=("injection batch positionsFile batch: entry 1, centre (0.006 0.006 0.07)" "is outside the mesh")
     fi
     expect+=("thermalDEMProperties") ;;
+injectionAfterEnd)
+    # a stream that starts after endTime (0.1 s): valid for a later run, so warned only
+    printf 'injection\n{\n    feed { type patch; kind particles; patch outlet; rate 1000; start 0.5; }\n}\n' >> $props
+    warnOnly=yes
+    expect=("injection feed start 0.5 is at or after endTime 0.1 (system/controlDict): nothing enters in this run"
+            "thermalDEMProperties") ;;
 duplicateMaterial)
     # the same name twice: OpenFOAM would merge the two (the later E wins), silently
     sed -i 's/^    aluminium { E 6.9e7;\(.*\)$/    aluminium { E 6.9e7;\1\n    aluminium { E 2e6;\1/' $props

@@ -21,17 +21,18 @@ style = {'small': ('tab:blue', 'small, 1.5 mm'), 'large': ('tab:red', 'large, 2.
 entered = injected(case)     # the kinds that enter during the run, and when
 for k, v in s.items():
     colour, label = style.get(k, (None, k))
-    if k not in entered:
-        a.plot(v['time'], [1000 * h for h in v['height']], color=colour, label=label)
-    b.plot(v['time'], [T - 273.15 for T in v['T']], color=colour, label=label)
-for k, t0 in entered.items():
-    v = s.get(k, {'time': [], 'n': []})
+    a.plot(v['time'], [1000 * h for h in v['height']], color=colour, marker='.', label=label)
+    b.plot(v['time'], [T - 273.15 for T in v['T']], color=colour, marker='.', label=label)
+changing = [k for k, v in s.items() if v['n'] and min(v['n']) != max(v['n'])]
+for k in changing:
+    v = s[k]
     colour, label = style.get(k, (None, k))
     c.plot(v['time'], v['n'], color=colour, marker='o', label=label)
-    c.set_title('%s: in at %g s, carried out' % (k, t0))
+c.set_title('; '.join('%s: in from %g s' % (k, t) for k, t in sorted(entered.items(), key=lambda e: e[1]))
+            or 'particles in the column')
 c.legend(loc='best')
 c.set_xlabel('time [s]')
-c.set_ylabel('injected particles in the column')
+c.set_ylabel('particles in the column')
 c.set_ylim(bottom=0)
 a.set_xlabel('time [s]')
 a.set_ylabel('mean height [mm]')

@@ -18,6 +18,21 @@ namespace
 using namespace Foam;
 
 // A time, rate or velocity that is not a finite number is refused
+// An entry that starts at or after endTime brings nothing in this run: valid (a later run
+// continues), so a warning, not silence
+void warnIfAfterEnd
+(
+    const dictionary& d, const word& name, const char* key, scalar t, const fvMesh& mesh
+)
+{
+    const scalar tEnd = mesh.time().endTime().value();
+    if (t < tEnd) return;
+    IOWarningInFunction(d)
+        << "injection " << name << " " << key << " " << t << " is at or after endTime " << tEnd
+        << " (system/controlDict): nothing enters in this run" << endl;
+}
+
+
 void requireFinite(const dictionary& d, const word& key, scalar v, const char* valid)
 {
     if (!std::isfinite(v))
@@ -153,6 +168,7 @@ void Foam::injectionSource::readPositions
             << t0 << nl << "    Expected a time >= " << t0 << " (the particles of the start"
             << " are the kinds' fill or positionsFile)" << nl << exit(FatalIOError);
     }
+    if (!done_) warnIfAfterEnd(d, name_, "time", time_, mesh);
     const word file = d.get<word>("positionsFile");
     points_ = readAllPositions(d, mesh, file);
     if (points_.empty())
@@ -251,6 +267,7 @@ void Foam::injectionSource::readPatch
                 << " finite time >= start " << start_ << " [s]" << nl << exit(FatalIOError);
         }
     }
+    warnIfAfterEnd(d, name_, "start", start_, mesh);
 
     // the whole patch on every rank, in the undecomposed face order: every rank draws the
     // same points
