@@ -94,6 +94,8 @@ void Foam::bedReport::update(const thermalDEMCloud& cloud, const volScalarField*
     r.nInjected = in.n;
     r.injectedMass = in.mass;
     r.injectedHeat = in.heat;
+    r.escapedMomentum = out.momentum;
+    r.injectedMomentum = in.momentum;
     r.residual =
         (energyIn_ + r.wall - r.escapedHeat + r.injectedHeat) - (r.dFluid + r.dParticles);
     scale_ = max
@@ -117,7 +119,10 @@ void Foam::bedReport::writeHeader(Ostream& os) const
         << "# time Tp_mean Tp_min Tp_max porosity h_mean Re_mean"
         << " Q_conv[W] Q_wallCond[W] E_in[J] E_fluid[J] E_particles[J]"
         << " residual[J] relResidual N_particles N_escaped M_escaped[kg] E_escaped[J]"
-        << " N_injected M_injected[kg] E_injected[J]" << nl
+        << " N_injected M_injected[kg] E_injected[J]"
+        << " Px_escaped[kg.m/s] Py_escaped[kg.m/s] Pz_escaped[kg.m/s] Px_injected[kg.m/s]"
+        << " Py_injected[kg.m/s] Pz_injected[kg.m/s]"
+        << nl
         << "# start: E_fluid " << fluid0_ << " E_particles " << particles0_ << nl;
 }
 
@@ -136,7 +141,12 @@ void Foam::bedReport::writeRow(Ostream& os) const
         << energyIn_ << ' ' << r.dFluid << ' ' << r.dParticles << ' ' << r.residual << ' '
         << relativeResidual << ' ' << r.nParticles << ' ' << r.nEscaped << ' ' << r.escapedMass
         << ' ' << r.escapedHeat << ' ' << r.nInjected << ' ' << r.injectedMass << ' '
-        << r.injectedHeat << endl;
+        << r.injectedHeat;
+    for (const vector& P : {r.escapedMomentum, r.injectedMomentum})
+    {
+        os << ' ' << P.x() << ' ' << P.y() << ' ' << P.z();
+    }
+    os << endl;
 }
 
 

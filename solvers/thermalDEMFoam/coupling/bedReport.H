@@ -53,6 +53,8 @@ class bedReport
         label nInjected = 0;
         scalar injectedMass = 0;        // brought in by injection {} [kg]
         scalar injectedHeat = 0;        // m c T brought in by injection {} [J]
+        vector escapedMomentum = Zero;  // m v carried out through escapePatches [kg m/s]
+        vector injectedMomentum = Zero; // m v brought in by injection {} [kg m/s]
     };
     rowValues now_;
     bool hasRow_ = false;

@@ -53,6 +53,7 @@ public:
         label n = 0;
         scalar mass = 0;            // [kg]
         scalar heat = 0;            // sum m c T as they entered [J]
+        vector momentum = Zero;     // sum m v as they entered [kg m/s]
         label deferred = 0;         // candidates waiting (after this step)
         label dropped = 0;          // candidates given up (overlap, outside, walls)
     };

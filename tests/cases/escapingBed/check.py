@@ -4,6 +4,7 @@
 Checks on bed.dat (a row per step):
 - count: N_particles + N_escaped = 294 at every row (a particle is removed only once and none
   is lost elsewhere); more than half have left by the end (the test is not vacuous);
+- momentum: carried up (below), Pz_escaped / M_escaped within the fluid's speeds;
 - mass: M_escaped = N_escaped x (rho pi d^3/6) to 1e-9 relative (every particle is
   1.5 mm aluminium, 2700 kg/m3; bed.dat has 10 significant digits);
 - energy: the balance (heat in through the boundaries = change of fluid and particle energy +
@@ -27,6 +28,15 @@ def fail(msg):
     print('FAIL: ' + msg); ok = False
 
 rows = len(bed['time'])
+# momentum carried out: the particles are carried up through the outlet, so Pz_escaped > 0 and
+# the mean exit speed Pz/M lies below the interstitial speed at the inlet's 0.4 m/s and the
+# bed's densest fluid fraction (0.4/0.35 = 1.14 m/s); the column is symmetric about its axis,
+# so |Px|, |Py| < 5 % of Pz. (Measured: 0.242 m/s; Px, Py 0.6 % of Pz.)
+M, P = bed['M_escaped'][-1], [bed[c][-1] for c in ('Px_escaped', 'Py_escaped', 'Pz_escaped')]
+print('carried out: P (%.4g %.4g %.4g) kg m/s, mean exit speed %.4g m/s'
+      % (P[0], P[1], P[2], P[2] / M if M > 0 else float('nan')))
+if not (M > 0 and 0 < P[2] / M < 0.4 / 0.35 and max(abs(P[0]), abs(P[1])) < 0.05 * P[2]):
+    fail('the momentum carried out is not up the column, or faster than the fluid')
 bad = [k for k in range(rows) if bed['N_particles'][k] + bed['N_escaped'][k] != N0]
 if bad:
     k = bad[0]

@@ -11,7 +11,8 @@ particle that entered) and the log:
 - the stream (patch inlet, z = 0): each centre one radius above the inlet (1e-15 m), its
   sphere inside the 12 x 12 mm section (clear of the walls), d within the kind's uniform
   1.2 to 1.8 mm, T 310 K (the entry's T overrides the kind's);
-- mass and heat brought in: M_injected = sum rho pi d^3/6 and E_injected = sum m c T over
+- mass, heat and momentum brought in: M_injected = sum rho pi d^3/6, E_injected = sum m c T
+  and Pz_injected = sum m U (U of each particle's entry) over
   injected.dat's lines, to 1e-9 relative (bed.dat has 10 significant digits);
 - energy: the balance (heat in through the boundaries + m c T brought in - m c T carried out
   = change of fluid and particle energy) closes to 1e-8 of the largest energy moved at every
@@ -103,6 +104,15 @@ dE = abs(bed['E_injected'][-1] - E) / E
 print('brought in: M_injected vs injected.dat %.3g relative, E_injected %.3g' % (dM, dE))
 if not (dM <= 1e-9 and dE <= 1e-9):
     fail('M_injected or E_injected differ from the particles of injected.dat')
+# momentum brought in: each particle enters at its entry's U, (0 0 0.1) m/s for the batch
+# and (0 0 0.2) m/s for the stream: P = sum m U, to bed.dat's 10 significant digits
+Pz = sum(m[k] * (0.1 if kind[k] == 0 else 0.2) for k in range(len(m)))
+dP = abs(bed['Pz_injected'][-1] - Pz) / Pz
+print('brought in: Pz_injected %.6g kg m/s vs sum m U of injected.dat %.6g (%.3g relative),'
+      ' Px %g, Py %g' % (bed['Pz_injected'][-1], Pz, dP, bed['Px_injected'][-1],
+                         bed['Py_injected'][-1]))
+if not (dP <= 1e-9 and bed['Px_injected'][-1] == 0 and bed['Py_injected'][-1] == 0):
+    fail('the momentum brought in differs from sum m U of the particles of injected.dat')
 
 parallel = len(sys.argv) > 3 and sys.argv[3] == 'parallel'
 r0 = bed['residual'][0] if parallel else 0.0
