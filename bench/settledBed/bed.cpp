@@ -67,10 +67,11 @@ double resize(std::vector<Sphere>& s, long n, double Lx)
     std::vector<Sphere> t;
     // Every other tile mirrored in x: a sphere pressed against the wall x = Lx (or 0) by an
     // overlap delta meets its own mirror image, centre to centre along x, with an overlap of
-    // 2 delta, and Hertz gives the same force as the wall did (E* and R* of a pair of equal
-    // spheres are half the sphere-wall ones: F ~ E* R*^(1/2) overlap^(3/2), Johnson 1985). Plain
-    // copies met random neighbours at the seams, and the bed, no longer in balance there,
-    // lost a fifth of its contacts within 300 steps (40,000 spheres: 4.47 -> 3.81 per sphere).
+    // 2 delta. The scene's walls are of the spheres' material and not rigid, so E* is the
+    // same and R* half the sphere-wall one: Hertz (F ~ E* R*^(1/2) overlap^(3/2), Johnson
+    // 1985) gives twice the wall's force, and the seams ease a little. Plain copies met random
+    // neighbours at the seams, and the bed lost a fifth of its contacts within 300 steps
+    // (40,000 spheres: 4.47 -> 3.81 per sphere); mirrored it keeps them (4.50 -> 4.49).
     for (long k = 0; k < tiles; ++k)
         for (const auto& p : s)
             t.push_back({{k * Lx + (k % 2 ? Lx - p.x.x : p.x.x), p.x.y, p.x.z}, p.r});

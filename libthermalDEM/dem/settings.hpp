@@ -29,6 +29,9 @@ struct DEMSettings
     bool impactHeating = false;             // Phi_impact of seed eq. 13 (damping work)
     // Stability
     double maxImpactSpeed = 0;              // [m/s]; 0: estimated from gravity, size, uFluid
+    double keptImpactSpeed = 0;             // [m/s]; > 0 (with maxImpactSpeed 0): an earlier
+                                            // run's estimate, used instead of the particles'
+                                            // (a restart), still raised by expected particles
     double rayleighFraction = 0.3;          // dt <= this * Rayleigh time
     double contactSteps = 20;               // dt <= Hertz contact time / this, else refused
     bool allowUnstableTimeStep = false;     // opt-out: only log the violation

@@ -67,13 +67,20 @@ namespace {
 const double inf = std::numeric_limits<double>::infinity();
 
 // Largest expected impact speed: the given one, or twice the fastest particle plus the free
-// fall over the bed height plus the fastest fluid, and at least the speed of any particles
-// expected to be added [m/s] (an empty start fed by injection has only those).
+// fall over the bed height plus the fastest fluid (or the estimate kept from an earlier run),
+// and at least the speed of any particles expected to be added [m/s] (an empty start fed by
+// injection has only those).
 double expectedImpactSpeed(const Particles& p, const DEMSettings& s,
                            const std::vector<ExpectedParticles>& expected)
 {
     double v = s.maxImpactSpeed;
     if (!(v <= 0)) return v;
+    if (s.keptImpactSpeed > 0)
+    {
+        v = s.keptImpactSpeed;
+        for (const ExpectedParticles& e : expected) v = std::max(v, e.speed);
+        return v;
+    }
     const std::size_t n = p.nOwned;
     const double g = norm(s.gravity);
     const Vec3 gh = g > 0 ? (1 / g) * s.gravity : Vec3{};

@@ -52,6 +52,8 @@ thermalDEM_add_case_test(injectingBed.restart
     COMMAND ${cases}/injectingBed/run.sh ${work}/injectingBed.restart restart)
 thermalDEM_add_case_test(injectingBed.restartEmptyAuto
     COMMAND ${cases}/injectingBed/run.sh ${work}/injectingBed.restartEmptyAuto restartEmptyAuto)
+thermalDEM_add_case_test(injectingBed.restartAutoParallel PROCS 2
+    COMMAND ${cases}/injectingBed/run.sh ${work}/injectingBed.restartAutoParallel restartAutoParallel)
 thermalDEM_add_case_test(injectingBed.restartParallel PROCS 2
     COMMAND ${cases}/injectingBed/run.sh ${work}/injectingBed.restartParallel restartParallel)
 
@@ -95,9 +97,13 @@ foreach(variant misspeltKeyword unknownDragModel unknownDragCoefficient unusedMo
         injectionUnknownKind injectionUnknownPatch injectionWallPatch injectionRateZero
         injectionEndBeforeStart injectionMissingRate injectionUnknownType
         injectionMisspeltKeyword injectionTimeBeforeStart injectionPointOutsideMesh
-        kindWithoutPositions injectionIntoFrozenBed duplicateMaterial fillAndPositionsFile
-        tableWithNormalCoeffs restartAddedKindWithFill particleTemperatureCelsius
-        injectionAfterEnd)
+        kindWithoutPositions injectionIntoFrozenBed
+        # kinds: a name given twice, a kind with two sources, the coefficients of a law not
+        # chosen, a kind added at a restart with a fill of its own
+        duplicateMaterial fillAndPositionsFile tableWithNormalCoeffs restartAddedKindWithFill
+        # warned only, the run goes on: a temperature below 200 K, Celsius meant; an
+        # injection that starts after endTime
+        particleTemperatureCelsius injectionAfterEnd)
     thermalDEM_add_case_test(badInput.${variant}
         COMMAND ${cases}/badInput.sh ${variant} ${work}/badInput.${variant})
 endforeach()

@@ -399,7 +399,7 @@ injectionAfterEnd)
     # a stream that starts after endTime (0.1 s): valid for a later run, so warned only
     printf 'injection\n{\n    feed { type patch; kind particles; patch outlet; rate 1000; start 0.5; }\n}\n' >> $props
     warnOnly=yes
-    expect=("injection feed start 0.5 is at or after endTime 0.1 (system/controlDict): nothing enters in this run"
+    expect=("injection feed start 0.5 is too late to enter by endTime 0.1 (system/controlDict); nothing enters in this run"
             "thermalDEMProperties") ;;
 duplicateMaterial)
     # the same name twice: OpenFOAM would merge the two (the later E wins), silently
@@ -486,5 +486,5 @@ if [ -n "$written" ]; then
 fi
 grep -B1 -A6 "FATAL" "$log" | head -12 || true
 grep -A4 "^--> FOAM Warning" "$log" | head -8 || true
-[ $status = 0 ] && echo "PASS: $variant ${warnOnly:+warned}${warnOnly:-stopped} with a clear message"
+[ $status = 0 ] && echo "PASS: $variant $([ -n "$warnOnly" ] && echo warned || echo stopped) with a clear message"
 exit $status

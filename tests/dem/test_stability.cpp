@@ -265,7 +265,7 @@ TEST(Stability, crossMaterialPairOfUnequalSpheresBindsTheContactTime)
 
 // An empty start fed by injection: with the impact speed estimated (maxImpactSpeed 0) there
 // is no particle to estimate it from, and the speed the injected ones may bring must bound
-// it. Two 1 mm spheres expected at 1 m/s: the advisor's contact time is checked against the
+// it. Two spheres of 1 mm radius expected at 1 m/s: the advisor's contact time is checked against the
 // measured duration of their impact at 1 m/s (run at 1/2000 of it; Hertz, Johnson 1985,
 // Contact Mechanics, sec. 11.4), within +1 % / -5 %. Without the expected speed the
 // estimate fell back to 1e-3 m/s, a contact time 1000^(1/5) = 4x too long.
@@ -276,6 +276,7 @@ TEST(Stability, emptyStartTakesTheSpeedOfParticlesExpected)
     DEMSettings s = quietSettings(0);
     s.maxImpactSpeed = 0;
     System empty(mats, s);
+    EXPECT_THROW(empty.expectParticles(0, 1e-3, 1e-3, -1), InputError);
     empty.expectParticles(0, 1e-3, 1e-3, 1.0);
     empty.initialise();
     EXPECT_NEAR(empty.stability().impactSpeed, 1.0, 1e-12);
@@ -294,5 +295,31 @@ TEST(Stability, emptyStartTakesTheSpeedOfParticlesExpected)
     const double measured = runImpact(run).duration;
     EXPECT_LT(advised, measured * 1.01);
     EXPECT_GT(advised, measured * 0.95);
-    EXPECT_THROW(empty.expectParticles(0, 1e-3, 1e-3, -1), InputError);
+}
+
+// A restart keeps the impact speed its run assessed (keptImpactSpeed, maxImpactSpeed 0)
+// instead of estimating it again from the particles it starts with, so that demDeltaT auto
+// takes the same step; particles expected faster (an injection added) still raise it. A
+// sphere at 2 m/s would be estimated at 4 m/s plus its fall.
+TEST(Stability, keptImpactSpeedReplacesTheEstimateAndExpectedSpeedsRaiseIt)
+{
+    MaterialTable mats;
+    mats.add(material("soft", 1e7, 0.3, 2500));
+    auto report = [&](double kept, double expectedSpeed)
+    {
+        DEMSettings s = quietSettings(0);
+        s.maxImpactSpeed = 0;
+        s.keptImpactSpeed = kept;
+        System sys(mats, s);
+        ParticleInit a;
+        a.radius = 1e-3;
+        a.v = {2.0, 0, 0};
+        sys.addParticle(a);
+        if (expectedSpeed > 0) sys.expectParticles(0, 1e-3, 1e-3, expectedSpeed);
+        sys.initialise();
+        return sys.stability().impactSpeed;
+    };
+    EXPECT_GE(report(0, 0), 4.0);               // estimated: twice the fastest particle and more
+    EXPECT_EQ(report(0.5, 0), 0.5);             // kept
+    EXPECT_EQ(report(0.5, 1.5), 1.5);           // raised by a faster injection
 }

@@ -1,5 +1,6 @@
 #include "fluidInput.H"
 #include "propertiesKeywords.H"
+#include "processorFvPatch.H"
 
 #include "thermalDEM/dem/inputValidation.hpp"
 
@@ -74,17 +75,24 @@ void Foam::checkFluidTemperature(const volScalarField& T)
         }
     };
     check(T.primitiveField(), "internalField");
-    const scalar lowest = gMin(T.primitiveField());
-    if (lowest < lowTemperature)
+    auto warnLow = [&T](const scalarField& f, const word& where)
     {
+        const scalar lowest = gMin(f);
+        if (!(lowest < lowTemperature)) return;
         WarningInFunction
-            << T.objectPath() << ": internalField holds T " << lowest << " K, below "
+            << T.objectPath() << ": " << where << " holds T " << lowest << " K, below "
             << lowTemperature << " K: temperatures are in kelvin (" << lowest << " C would be "
             << lowest + 273.15 << " K)" << nl << "    A cryogenic fluid is valid: the run goes on"
             << endl;
-    }
+    };
+    warnLow(T.primitiveField(), "internalField");
+    // the patches every rank has (gMin/gMax are collective; processor patches, which differ
+    // from rank to rank, hold the neighbours' cell values, checked as theirs)
     forAll(T.boundaryField(), patchi)
     {
-        check(T.boundaryField()[patchi], "patch " + T.boundaryField()[patchi].patch().name());
+        const fvPatch& p = T.boundaryField()[patchi].patch();
+        if (isA<processorFvPatch>(p)) continue;
+        check(T.boundaryField()[patchi], "patch " + p.name());
+        warnLow(T.boundaryField()[patchi], "patch " + p.name());
     }
 }

@@ -17,22 +17,27 @@ namespace
 
 using namespace Foam;
 
-// A time, rate or velocity that is not a finite number is refused
-// An entry that starts at or after endTime brings nothing in this run: valid (a later run
-// continues), so a warning, not silence
+// An entry that starts too late brings nothing in this run: valid (a later run continues),
+// so a warning, not silence. A stream brings particles from its start on, a batch in the
+// step that starts at its time (lead: the last step, by which its time must come).
 void warnIfAfterEnd
 (
-    const dictionary& d, const word& name, const char* key, scalar t, const fvMesh& mesh
+    const dictionary& d, const word& name, const char* key, scalar t, const fvMesh& mesh,
+    scalar lead
 )
 {
     const scalar tEnd = mesh.time().endTime().value();
-    if (t < tEnd) return;
+    const scalar latest = tEnd - lead + 1e-6*mesh.time().deltaTValue();
+    if (lead > 0 ? t <= latest : t < tEnd) return;
     IOWarningInFunction(d)
-        << "injection " << name << " " << key << " " << t << " is at or after endTime " << tEnd
-        << " (system/controlDict): nothing enters in this run" << endl;
+        << "injection " << name << " " << key << " " << t << " is too late to enter by endTime "
+        << tEnd << " (system/controlDict)"
+        << (lead > 0 ? ": a batch enters in the step that starts at its time" : "")
+        << "; nothing enters in this run" << endl;
 }
 
 
+// A time, rate or velocity that is not a finite number is refused
 void requireFinite(const dictionary& d, const word& key, scalar v, const char* valid)
 {
     if (!std::isfinite(v))
@@ -168,7 +173,7 @@ void Foam::injectionSource::readPositions
             << t0 << nl << "    Expected a time >= " << t0 << " (the particles of the start"
             << " are the kinds' fill or positionsFile)" << nl << exit(FatalIOError);
     }
-    if (!done_) warnIfAfterEnd(d, name_, "time", time_, mesh);
+    if (!done_) warnIfAfterEnd(d, name_, "time", time_, mesh, mesh.time().deltaTValue());
     const word file = d.get<word>("positionsFile");
     points_ = readAllPositions(d, mesh, file);
     if (points_.empty())
@@ -267,7 +272,7 @@ void Foam::injectionSource::readPatch
                 << " finite time >= start " << start_ << " [s]" << nl << exit(FatalIOError);
         }
     }
-    warnIfAfterEnd(d, name_, "start", start_, mesh);
+    warnIfAfterEnd(d, name_, "start", start_, mesh, 0);
 
     // the whole patch on every rank, in the undecomposed face order: every rank draws the
     // same points

@@ -362,13 +362,12 @@ particleSet fillRegion
     DynamicList<point> placed(n);
     const label maxTries = 1000*n;
     label tries = 0;
-    // Candidates are drawn in chunks, and in parallel a candidate is in the mesh when some
-    // rank's cells hold it (every rank tests the chunk at once). Every rank draws the whole
-    // sequence and keeps every sphere, so the bed is the same on any number of ranks. Each
-    // candidate takes three numbers, for z, y and x in that order (the order of the serial
-    // draw of earlier versions, whose beds are kept).
-    const bool par = Pstream::parRun();
-    const label chunk = par ? 4096 : 1;
+    // Candidates are drawn in chunks; a candidate is in the mesh when some rank's cells hold
+    // it (every rank tests the chunk at once; on one rank the combination does nothing).
+    // Every rank draws the whole sequence and keeps every sphere, so the bed is the same on
+    // any number of ranks. Each candidate takes three numbers, for z, y and x in that order
+    // (the order of the serial draw of earlier versions, whose beds are kept).
+    const label chunk = 4096;
     List<point> cand;
     boolList inMesh;
     label next = 0;
@@ -389,11 +388,8 @@ particleSet fillRegion
                 );
                 inMesh[k] = locator.treeFindCell(cand[k]) >= 0;
             }
-            if (par)
-            {
-                Pstream::listCombineGather(inMesh, orEqOp<bool>());
-                Pstream::listCombineScatter(inMesh);
-            }
+            Pstream::listCombineGather(inMesh, orEqOp<bool>());
+            Pstream::listCombineScatter(inMesh);
             next = 0;
         }
         const point p = cand[next];
@@ -468,7 +464,8 @@ void requireWrittenKinds(const fvMesh& mesh, const word& cloudName, const List<p
     }
     // A kind added after the written ones enters by injection only: a fill or positions file
     // of its own would not be placed at a restart, and is refused rather than ignored
-    for (label k = written.size(); k < kinds.size(); ++k)
+    // (a marker written before kinds were kept lists none: all of the one kind, checked above)
+    for (label k = written.size(); !written.empty() && k < kinds.size(); ++k)
     {
         const dictionary& kd = *kinds[k].dict;
         const word src = kd.found("fill") ? "fill" : "positionsFile";

@@ -92,10 +92,29 @@ void refuseDuplicateKeywords(const Foam::IOdictionary& dict)
     header.readHeader(is);
     const entry::inputMode mode = entry::globalInputMode;
     entry::globalInputMode = entry::inputMode::ERROR;
-    dictionary check;
-    check.name() = is.name();
-    check.read(is);
+    const bool throwing = FatalIOError.throwExceptions(true);
+    string duplicate;
+    try
+    {
+        dictionary check;
+        check.name() = is.name();
+        check.read(is);
+    }
+    catch (const Foam::IOerror& e)
+    {
+        duplicate = e.message() + " (line " + Foam::name(e.ioStartLineNumber()) + " of "
+            + e.ioFileName() + ")";
+    }
+    FatalIOError.throwExceptions(throwing);
     entry::globalInputMode = mode;
+    if (!duplicate.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << duplicate.c_str() << nl
+            << "    Two entries of one name in " << dict.name() << " would be merged (or the last"
+            << " kept) silently: give each its own name. To override an included default on"
+            << " purpose, put #inputMode merge before the override" << nl << exit(FatalIOError);
+    }
 }
 
 } // namespace
@@ -249,10 +268,10 @@ void Foam::thermalDEMCloud::buildSystem()
         const scalar v = cloudIO::writtenImpactSpeed(mesh_, settings_.cloudName);
         if (v > 0)
         {
-            s.maxImpactSpeed = v;
+            s.keptImpactSpeed = v;
             Info<< "thermalDEM: maxImpactSpeed 0 (estimated): " << v << " m/s on the master,"
                 << " the impact speed of the run that wrote t = " << mesh_.time().timeName()
-                << ", kept" << nl;
+                << ", kept (raised by a faster injection, if any)" << nl;
         }
     }
 

@@ -16,7 +16,9 @@
 #              (maxImpactSpeed 0): the estimate of the start, kept over the restart, gives
 #              the same DEM step (estimated again from the particles at 0.05 s it was 5 %
 #              shorter, and the restart not exact)
-#   run.sh <workdir> serial|parallel|restart|restartParallel
+#   restartAutoParallel  restartParallel with demDeltaT auto and maxImpactSpeed 0 (the fill
+#              kept): each rank keeps its own estimate (each assessed its own particles)
+#   run.sh <workdir> serial|parallel|restart|restartParallel|restartEmptyAuto|restartAutoParallel
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 work=$1; mode=$2
@@ -33,12 +35,16 @@ solve() {  # solve <np> <log>
     if [ "$1" = 1 ]; then thermalDEMFoam > "$2" 2>&1 || { tail -30 "$2"; exit 1; }
     else mpirun -np "$1" thermalDEMFoam -parallel > "$2" 2>&1 || { tail -30 "$2"; exit 1; }; fi
 }
-if [ $mode = restartEmptyAuto ]; then
+if [ $mode = restartEmptyAuto ] || [ $mode = restartAutoParallel ]; then
     p=constant/thermalDEMProperties
-    sed -i '/^        fill { min (0 0 0.012)/d; s/^demDeltaT .*/demDeltaT       auto;/;
-            s/^maxImpactSpeed .*/maxImpactSpeed  0;/' $p
-    grep -q "fill {" $p && { echo "FAIL: the bed's fill is still there (vacuous)"; exit 1; }
-    mode=restart
+    sed -i 's/^demDeltaT .*/demDeltaT       auto;/; s/^maxImpactSpeed .*/maxImpactSpeed  0;/' $p
+    if [ $mode = restartEmptyAuto ]; then
+        sed -i '/^        fill { min (0 0 0.012)/d' $p
+        grep -q "fill {" $p && { echo "FAIL: the bed's fill is still there (vacuous)"; exit 1; }
+        mode=restart
+    else
+        mode=restartParallel
+    fi
 fi
 case $mode in
 serial)
