@@ -165,34 +165,41 @@ void Foam::cloudIO::writeParticles
 }
 
 
-Foam::label Foam::cloudIO::writtenParticles(const fvMesh& mesh, const word& cloudName)
+namespace
 {
+
+// This rank's record of the cloud at the start time (<time>/uniform/<cloudName>); found
+// false when it has none. Called on every rank: the read may be collective.
+Foam::dictionary readMarker(const Foam::fvMesh& mesh, const Foam::word& cloudName, bool& found)
+{
+    using namespace Foam;
     IOobject io
     (
         cloudName, mesh.time().timeName(), "uniform", mesh,
         IOobject::MUST_READ, IOobject::NO_WRITE, false
     );
-    label n = -1;
-    if (io.typeHeaderOk<IOdictionary>(true))
-    {
-        n = IOdictionary(io).get<label>("nParticles");
-    }
+    found = io.typeHeaderOk<IOdictionary>(true);
+    return found ? dictionary(IOdictionary(io)) : dictionary();
+}
+
+} // namespace
+
+
+Foam::label Foam::cloudIO::writtenParticles(const fvMesh& mesh, const word& cloudName)
+{
+    bool found = false;
+    const dictionary marker = readMarker(mesh, cloudName, found);
+    const label n = found ? marker.get<label>("nParticles") : -1;
     return returnReduce(n, maxOp<label>());
 }
 
 
 Foam::wordList Foam::cloudIO::writtenKinds(const fvMesh& mesh, const word& cloudName)
 {
-    IOobject io
-    (
-        cloudName, mesh.time().timeName(), "uniform", mesh,
-        IOobject::MUST_READ, IOobject::NO_WRITE, false
-    );
+    bool found = false;
+    const dictionary marker = readMarker(mesh, cloudName, found);
     wordList names;
-    if (io.typeHeaderOk<IOdictionary>(true))
-    {
-        IOdictionary(io).readIfPresent("kinds", names);
-    }
+    marker.readIfPresent("kinds", names);
     Pstream::scatter(names);
     return names;
 }
@@ -200,40 +207,26 @@ Foam::wordList Foam::cloudIO::writtenKinds(const fvMesh& mesh, const word& cloud
 
 Foam::scalar Foam::cloudIO::writtenImpactSpeed(const fvMesh& mesh, const word& cloudName)
 {
-    IOobject io
-    (
-        cloudName, mesh.time().timeName(), "uniform", mesh,
-        IOobject::MUST_READ, IOobject::NO_WRITE, false
-    );
+    bool found = false;
+    const dictionary marker = readMarker(mesh, cloudName, found);
     scalar v = -1;
-    if (io.typeHeaderOk<IOdictionary>(true))
-    {
-        IOdictionary(io).readIfPresent("impactSpeed", v);
-    }
+    marker.readIfPresent("impactSpeed", v);
     return v;       // each rank's own: each assessed its own particles
-
 }
 
 
 Foam::dictionary Foam::cloudIO::writtenInjection(const fvMesh& mesh, const word& cloudName)
 {
     // the master's record, the same on every rank (a rank may lack its uniform folder)
-    IOobject io
-    (
-        cloudName, mesh.time().timeName(), "uniform", mesh,
-        IOobject::MUST_READ, IOobject::NO_WRITE, false
-    );
+    bool found = false;
+    const dictionary marker = readMarker(mesh, cloudName, found);
     string text(" ");       // never empty: an empty string is not sent as one
-    if (io.typeHeaderOk<IOdictionary>(true))    // on every rank: the read may be collective
+    if (const dictionary* d = marker.findDict("injection"))
     {
-        const IOdictionary marker(io);
-        if (const dictionary* d = marker.findDict("injection"))
-        {
-            OStringStream os;
-            os.precision(17);
-            d->writeEntries(os);
-            text += os.str();
-        }
+        OStringStream os;
+        os.precision(17);
+        d->writeEntries(os);
+        text += os.str();
     }
     Pstream::scatter(text);
     IStringStream is(text);
