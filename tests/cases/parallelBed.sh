@@ -58,6 +58,22 @@ dem)
     (cd "$work/serial" && thermalDEMFoam > log.thermalDEMFoam 2>&1) || { tail -30 "$work/serial/log.thermalDEMFoam"; exit 1; }
     decompose "$work/parallel" "$n"
     runPar "$work/parallel" "$n" -time 0.05
+    # the closing lines' accounting: the refresh is a part of the communication, its waiting
+    # a part of the refresh (each rank's; the maxima compared)
+    python3 - "$work/parallel/log.thermalDEMFoam" <<'PY2' || exit 1
+import re, sys
+t = open(sys.argv[1]).read()
+c = re.search(r"communication .*?: ([\d.eE+-]+) s on the slowest rank", t)
+r = re.search(r"ghost refresh of every DEM sub-step: ([\d.eE+-]+) to ([\d.eE+-]+) s over the "
+              r"ranks, of which waiting for the other ranks' ghosts ([\d.eE+-]+) to ([\d.eE+-]+) s", t)
+if not (c and r):
+    sys.exit('FAIL: no communication or ghost refresh line in the log')
+comm, (rMin, rMax, wMin, wMax) = float(c.group(1)), map(float, r.groups())
+print('communication %.3g s (slowest rank); refresh %.3g-%.3g s, waiting %.3g-%.3g s'
+      % (comm, rMin, rMax, wMin, wMax))
+if not (0 < rMin and wMax <= rMax and rMax <= comm * (1 + 1e-3) + 1e-3):
+    sys.exit('FAIL: the refresh is not a part of the communication, or its waiting of it')
+PY2
     grep -h "contact histories" "$work/parallel/log.thermalDEMFoam" || true
     python3 "$here/parallelBed/compare.py" "$work/serial" "$work/parallel" \
         --pos 1e-9 --T 1e-9 --heat 1e-9 --history 1e-9

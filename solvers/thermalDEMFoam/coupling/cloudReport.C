@@ -132,6 +132,13 @@ void Foam::cloudReport::printResources(Ostream& os, label n, const phaseClock& c
              phaseClock::percent(shareMax).c_str());
     os  << "thermalDEM: communication (ghost exchange and refresh, migration, cell-map sums;"
         << " waiting for the other ranks included): " << line << nl;
+    // the part a rank spends waiting at the refresh shows which rank computes faster
+    const scalar r = clock.refresh(), w = clock.refreshWait();
+    snprintf(line, sizeof line, "%.3g to %.3g s over the ranks, of which waiting for the"
+             " other ranks' ghosts %.3g to %.3g s", returnReduce(r, minOp<scalar>()),
+             returnReduce(r, maxOp<scalar>()), returnReduce(w, minOp<scalar>()),
+             returnReduce(w, maxOp<scalar>()));
+    os  << "thermalDEM: of it, the ghost refresh of every DEM sub-step: " << line << nl;
     snprintf(line, sizeof line, "%.4g to %.4g", mbMin, mbMax);
     os  << "thermalDEM: peak memory per rank " << line << " MB, particles per rank "
         << returnReduce(n, minOp<label>()) << " to " << returnReduce(n, maxOp<label>())

@@ -69,6 +69,12 @@ public:
     // sums), waiting for the other ranks included: a part of the phases, not a phase
     void addCommunication(double s) { communication_ += s; }
     double communication() const { return communication_; }
+
+    // Of the communication, the ghost refresh of every DEM sub-step, and the part of it spent
+    // waiting for the other ranks' data (a rank that computes faster waits there)
+    void addRefresh(double s, double waiting) { refresh_ += s; refreshWait_ += waiting; }
+    double refresh() const { return refresh_; }
+    double refreshWait() const { return refreshWait_; }
     double total() const
     {
         double t = 0;
@@ -111,6 +117,7 @@ private:
 
     std::array<double, nPhases> seconds_{};
     double communication_ = 0;
+    double refresh_ = 0, refreshWait_ = 0;
     phase current_ = locate;
     std::chrono::steady_clock::time_point t0_;
 };

@@ -6,6 +6,7 @@
 #include "processorPolyPatch.H"
 #include "PstreamBuffers.H"
 
+#include <chrono>
 #include <unordered_map>
 
 using namespace Foam::particleRecord;
@@ -181,6 +182,7 @@ void Foam::halo::refresh()
 {
     if (domains_.empty()) return;
     const phaseClock::communicationTimer timer(clock_);
+    const auto t0 = std::chrono::steady_clock::now();
     // After the drift of a sub-step: the ghosts' x, v (half-step), omega and T from their
     // owners, which have just drifted the same way; the force pass then sees equal states.
     // Point to point, non-blocking, with the sizes fixed at the last ghost exchange (no size
@@ -219,7 +221,9 @@ void Foam::halo::refresh()
             reinterpret_cast<const char*>(buf.cdata()), buf.byteSize(), tag
         );
     }
+    const auto tWait = std::chrono::steady_clock::now();
     UPstream::waitRequests(start);
+    const auto tReceived = std::chrono::steady_clock::now();
     refreshIndex_.clear();
     refreshState_.clear();
     for (std::size_t k = 0; k < domains_.size(); ++k)
@@ -234,6 +238,12 @@ void Foam::halo::refresh()
         }
     }
     sys_.refreshGhosts(refreshIndex_, refreshState_);
+    using seconds = std::chrono::duration<double>;
+    clock_.addRefresh
+    (
+        seconds(std::chrono::steady_clock::now() - t0).count(),
+        seconds(tReceived - tWait).count()
+    );
 }
 
 
