@@ -80,24 +80,14 @@ Foam::particleEscape::carriedOut Foam::particleEscape::run
         for (const label f : it->second) beyond = beyond || ((x - Cf[f]) & Sf[f]) > 0;
         if (!beyond || locator_.treeFindCell(x) >= 0) continue;
         leaving.push_back(i);
-        const scalar m = P.mass[i];
-        out.n += 1;
-        out.mass += m;
-        out.heat += P.T[i]/P.invHeatCapacity[i];
-        out.momentum += m*toVector(P.v[i]);
+        out.add(P, i);
     }
     if (!leaving.empty())
     {
         values.remove(leaving, n);
         sys.removeOwned(leaving);
     }
-    reduce(out.n, sumOp<label>());
-    reduce(out.mass, sumOp<scalar>());
-    reduce(out.heat, sumOp<scalar>());
-    reduce(out.momentum, sumOp<vector>());
-    total_.n += out.n;
-    total_.mass += out.mass;
-    total_.heat += out.heat;
-    total_.momentum += out.momentum;
+    out.reduce();
+    total_ += out;
     return out;
 }

@@ -15,6 +15,7 @@ Description
 #define particleEscape_H
 
 #include "fvMesh.H"
+#include "particleFlux.H"
 #include "particleCouplingValues.H"
 #include "particleLocator.H"
 
@@ -30,14 +31,8 @@ class particleEscape
 {
 public:
 
-    //- What the particles that left carried out, summed over the ranks
-    struct carriedOut
-    {
-        label n = 0;
-        scalar mass = 0;            // [kg]
-        scalar heat = 0;            // sum m c T at the time they left [J]
-        vector momentum = Zero;     // [kg m/s]
-    };
+    //- What the particles that left carried out (as they left), summed over the ranks
+    using carriedOut = particleFlux;
 
     //- The patches named by escapePatches in dict (thermalDEMProperties); a name that is no
     //  patch, or a patch that is also a DEM wall (walls {}), is a FatalIOError

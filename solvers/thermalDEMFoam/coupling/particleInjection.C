@@ -292,22 +292,11 @@ Foam::particleInjection::broughtIn Foam::particleInjection::run
         }
     }
     const auto& Q = sys_.view();
-    for (std::size_t i = nOld; i < Q.nOwned; ++i)
-    {
-        step.mass += Q.mass[i];
-        step.heat += Q.T[i]/Q.invHeatCapacity[i];
-        step.momentum += Q.mass[i]*toVector(Q.v[i]);
-    }
-    step.n = label(in.size());
+    for (std::size_t i = nOld; i < Q.nOwned; ++i) step.add(Q, i);
+    step.reduce();      // every candidate of in entered on one rank
     step.dropped += droppedOverlap + droppedOutside;
     step.deferred = label(deferred_.size());
-    reduce(step.mass, sumOp<scalar>());
-    reduce(step.heat, sumOp<scalar>());
-    reduce(step.momentum, sumOp<vector>());
-    total_.n += step.n;
-    total_.mass += step.mass;
-    total_.heat += step.heat;
-    total_.momentum += step.momentum;
+    total_ += step;
     total_.dropped += step.dropped;
     total_.deferred = step.deferred;
 

@@ -33,6 +33,7 @@ Description
 
 #include "injectionSources.H"
 #include "particleCouplingValues.H"
+#include "particleFlux.H"
 
 #include "thermalDEM/dem/system.hpp"
 
@@ -48,12 +49,8 @@ class particleInjection
 public:
 
     //- What the particles that entered brought in, over all ranks
-    struct broughtIn
+    struct broughtIn : particleFlux     // as they entered
     {
-        label n = 0;
-        scalar mass = 0;            // [kg]
-        scalar heat = 0;            // sum m c T as they entered [J]
-        vector momentum = Zero;     // sum m v as they entered [kg m/s]
         label deferred = 0;         // candidates waiting (after this step)
         label dropped = 0;          // candidates given up (overlap, outside, walls)
     };
