@@ -238,3 +238,26 @@ Foam::cloudSettings Foam::readCloudSettings(const dictionary& d, const vector& g
     s.dem = readDEMSettings(d, s.demStep.demDeltaT, g);
     return s;
 }
+
+
+void Foam::refuseOtherCoeffs
+(
+    const dictionary& dict,
+    const word& key,
+    const word& chosen,
+    const std::vector<std::string>& models
+)
+{
+    for (const std::string& other : models)
+    {
+        const word otherCoeffs = other + "Coeffs";
+        if (other != chosen && dict.found(otherCoeffs))
+        {
+            FatalIOErrorInFunction(dict)
+                << otherCoeffs << " is given but " << key << " is " << chosen
+                << ": its coefficients would be ignored" << nl
+                << "    Remove " << otherCoeffs << " or set " << key << " " << other << nl
+                << exit(FatalIOError);
+        }
+    }
+}

@@ -23,6 +23,9 @@ Description
 #include "thermalDEM/exchange/drag.hpp"
 #include "thermalDEM/exchange/particleVoidFraction.hpp"
 
+#include <string>
+#include <vector>
+
 namespace Foam
 {
 
@@ -59,6 +62,16 @@ struct cloudSettings
 
 //- Read the settings; g is the gravity the DEM applies [m/s2]
 cloudSettings readCloudSettings(const dictionary& dict, const vector& g);
+
+//- Stop (FatalIOError) when dict holds <other>Coeffs for a model other than the chosen one
+//  among models (keyword key): they would be ignored
+void refuseOtherCoeffs
+(
+    const dictionary& dict,
+    const word& key,
+    const word& chosen,
+    const std::vector<std::string>& models
+);
 
 //- A model chosen by name from a library Selector, with its coefficients
 template<class Value>

@@ -29,18 +29,7 @@ Foam::selectedModel<Value> Foam::selectModel
             << exit(FatalIOError);
     }
 
-    for (const std::string& other : models.toc())
-    {
-        const word otherCoeffs = other + "Coeffs";
-        if (other != m.name && dict.found(otherCoeffs))
-        {
-            FatalIOErrorInFunction(dict)
-                << otherCoeffs << " is given but " << key << " is " << m.name
-                << ": its coefficients would be ignored" << nl
-                << "    Remove " << otherCoeffs << " or set " << key << " " << other << nl
-                << exit(FatalIOError);
-        }
-    }
+    refuseOtherCoeffs(dict, key, m.name, models.toc());
 
     const word coeffsKey = m.name + "Coeffs";
     const auto& known = models.coefficients(m.name);

@@ -66,33 +66,15 @@ thermalDEM::SizeDistribution readSize(const dictionary& kd, keywordReader& r)
     {
         if (hasD) return thermalDEM::SizeDistribution::fixed(positive(kd, r, "d", "[m]"));
         const word law = kd.get<word>("sizeDistribution");
-        // the coefficients of a law not chosen would be ignored: refused (selectModel does
-        // this for the others; table's points are no scalars, so it is read here)
-        wordList laws;
-        for (const std::string& l : thermalDEM::sizeDistributions().toc()) laws.append(l);
-        if (!laws.found(law))
-        {
-            FatalIOErrorInFunction(kd)
-                << "Unknown sizeDistribution " << law << nl
-                << "    Valid sizeDistributions are: " << laws << nl << exit(FatalIOError);
-        }
-        for (const word& other : laws)
-        {
-            if (other != law && kd.found(other + "Coeffs"))
-            {
-                FatalIOErrorInFunction(kd)
-                    << other << "Coeffs is given but sizeDistribution is " << law
-                    << ": its coefficients would be ignored" << nl
-                    << "    Remove " << other << "Coeffs or set sizeDistribution " << other
-                    << nl << exit(FatalIOError);
-            }
-        }
         if (law != "table")
         {
             const auto m = selectModel(kd, "sizeDistribution", thermalDEM::sizeDistributions());
             r.add("sizeDistribution", m.name, true);
             return m.value(m.coeffs);
         }
+        // table's points are no scalars, so it is read here rather than by selectModel,
+        // which refuses the coefficients of a law not chosen for the others
+        refuseOtherCoeffs(kd, "sizeDistribution", law, thermalDEM::sizeDistributions().toc());
         const dictionary& td = kd.subDict("tableCoeffs");
         checkKeywords(td, keywordList{"tableCoeffs", {{"points", "((d F) ...)", "", ""}}});
         std::vector<std::pair<double, double>> pts;
