@@ -168,3 +168,79 @@ TEST(StabilityMap, exactDragStableFarBeyond)
     }
     EXPECT_NEAR(-p.v[0].z / vt, 1, 1e-9);
 }
+
+// The coupling limit -(m/beta) ln(1 - 2 alpha^2) (dem/collectiveResponse.hpp), on a dense layer
+// of 144 glass spheres in water (alpha 0.476, m/beta 5.5 ms) whose fluid the experiment solves
+// as the solver does, once per coupling step (experiments.hpp, "coupling").
+double couplingFailure(const CouplingCase& c, double lo, double hi)
+{
+    return failureRatio([&](double q) { return !couplingSample(c, q).stable; }, lo, hi, 8,
+                        bisectTol);
+}
+
+// With the response applied at every DEM step (the solver's default) the law is the DEM
+// step's bound, and exact for it: beta's dependence on the slip is frozen over the coupling step,
+// where it cannot grow (slip exponent 0.25 < 1). Observed 1.068 (the first steps above 1 grow
+// slowly and 80 coupling steps see them only from about 1.05): within 10 %.
+TEST(StabilityMap, couplingResponseFailsAtTheDEMStepBound)
+{
+    CouplingCase c;
+    c.scheme = "response";
+    c.screen = false;
+    const double f = couplingFailure(c, 0.5, 2);
+    RecordProperty("failureRatio", std::to_string(f));
+    expectWithinFactor2(f, "coupling, response at every DEM step");
+    EXPECT_GT(f, 1.0);
+    EXPECT_LT(f, 1.1);
+}
+
+// With the response frozen over the CFD step and the fluid answering the particles' mean
+// velocity over the step (the solver's `collectiveResponse no`), the printed limit is safe and
+// within the factor 2: observed 1.35. The linear model of that scheme with the drag's slip
+// exponent says 1.465; the observed failure is a slow growing oscillation whose first 80 steps
+// are not yet linear: within 15 % of the model.
+TEST(StabilityMap, couplingSolverSchemeFailsWithinFactor2)
+{
+    CouplingCase c;
+    c.scheme = "mean";
+    c.screen = false;
+    const double f = couplingFailure(c, 0.5, 4);
+    RecordProperty("failureRatio", std::to_string(f));
+    expectWithinFactor2(f, "coupling, frozen over the CFD step (solver)");
+    EXPECT_GT(f, 1.0);
+    EXPECT_NEAR(f / couplingModelRatio(c), 1, 0.15);
+}
+
+// Fluid answering the velocities at the step's end: the law as derived assumes a beta that does
+// not depend on the slip; with Brown-Lawler's slip exponent s = 0.25 here the frozen part is
+// (1 + s)/alpha^2 - 1 instead of 1/alpha^2 - 1 and the mode grows from 0.746 x the law (the
+// model). Observed 0.768: within 5 % of the model, and below the law (this scheme is not the
+// solver's: the law is not safe for it).
+TEST(StabilityMap, couplingEndOfStepSchemeFollowsTheSlipModel)
+{
+    CouplingCase c;
+    c.scheme = "end";
+    c.screen = false;
+    const double f = couplingFailure(c, 0.25, 4);
+    RecordProperty("failureRatio", std::to_string(f));
+    EXPECT_NEAR(f / couplingModelRatio(c), 1, 0.05);
+    EXPECT_LT(f, 1.0);
+}
+
+// A layer pressed against a screen by 1.5 x its buoyant weight (48 spheres, DEM steps at half
+// the contact limit) does not blow up at 8 x the law in either frozen scheme: the screen takes the
+// upward half of the oscillation and the contacts damp it (the flagship's layer under its screen
+// held at 3.2 x). The law is conservative there.
+TEST(StabilityMap, couplingPressedLayerHoldsFarAbove)
+{
+    for (const char* scheme : {"end", "mean"})
+    {
+        CouplingCase c;
+        c.scheme = scheme;
+        c.nx = 4;
+        c.layers = 3;
+        c.steps = 40;
+        const Sample s = couplingSample(c, 8);
+        EXPECT_TRUE(s.stable) << scheme << ": growth " << s.error;
+    }
+}

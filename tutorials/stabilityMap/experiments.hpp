@@ -16,6 +16,7 @@
 //                hook (exponential update)
 #pragma once
 
+#include "thermalDEM/dem/collectiveResponse.hpp"
 #include "thermalDEM/dem/hertz.hpp"
 #include "thermalDEM/dem/system.hpp"
 #include "thermalDEM/exchange/drag.hpp"
@@ -488,6 +489,271 @@ inline double failureRatio(const std::function<bool(double)>& fails, double lo, 
         a = b;
     }
     return std::numeric_limits<double>::infinity();
+}
+
+// --------------------------------------------------------------------------------- coupling
+
+// A dense layer of glass spheres in water, one fluid cell in a column: the fluid fraction
+// alpha of the layer is held, the mixture flux j through the column is the inlet's, and the
+// fluid's inertia is neglected against the drag (docs/notes/2026-12-15-coupling-runaway.md).
+// At every coupling step the experiment plays the fluid solve: from a reference velocity of
+// the particles (their mean v_ref) it sets
+//     u_f = (j - (1 - alpha) v_ref)/alpha                          (continuity)
+//     F_p = r <beta> (u_f - v_ref) + rho_f V_p g,  r = (1-alpha)/alpha   (pressure gradient)
+// and holds u_f (the beta/uFluid hook) and F_p (fExt) over the DEM steps of that coupling
+// step; beta (Brown-Lawler, exchange/drag.hpp) at each particle's slip at the step's start.
+// Schemes:
+//   end       v_ref = the particles' velocity at the end of the last coupling step: the
+//             frozen response whose limit the solver prints (frozenResponseLimit)
+//   mean      v_ref = their displacement over the last coupling step / dt: what the solver's
+//             fluid sees with `collectiveResponse no` (drag impulses, d(alpha)/dt from positions)
+//   response  as end, plus the library's CollectiveResponse at every DEM step (the solver's
+//             default); its bound is on the DEM step
+// Scenes: `screen`: a simple-cubic layer (touching spheres, alpha = 1 - pi/6) pushed by
+// 1.5 x its buoyant weight against a plane screen above it; otherwise the layer floats
+// (drag = buoyant weight) with no wall within reach.
+struct CouplingCase
+{
+    std::string scheme = "end";
+    bool screen = true;
+    int nx = 6, layers = 4;             // nx x nx spheres per layer
+    double d = 1e-3, rho = 2500;        // glass [m], [kg/m3]
+    double rhoF = 1000, nuF = 1e-6;     // water [kg/m3], [m2/s]
+    double g = 9.81;                    // [m/s2]
+    double push = 1.5;                  // screen: drag / buoyant weight at rest
+    double perturbation = 0.1;          // initial collective velocity, down, / the
+                                        // interstitial speed j/alpha [-]
+    int steps = 80;                     // coupling steps per run
+    int subSteps = 0;                   // DEM steps per coupling step (0: from the contact limit)
+};
+
+inline double couplingAlpha(const CouplingCase&) { return 1 - M_PI / 6; }
+
+inline double couplingBeta(const CouplingCase& c, double slip)
+{
+    return exchange::BrownLawler({c.d, couplingAlpha(c), slip, c.rhoF, c.nuF});
+}
+
+inline double couplingMass(const CouplingCase& c) { return c.rho * M_PI / 6 * c.d * c.d * c.d; }
+
+// The mixture flux j [m/s] at which the layer at rest takes push x its buoyant weight from
+// the fluid: beta(j/alpha) j/alpha^2 = push (rho - rho_f) V_p g (the cell's total drag plus
+// pressure part per particle, beta (j - v)/alpha^2 at v = 0).
+inline double couplingFlux(const CouplingCase& c)
+{
+    const double a = couplingAlpha(c), V = M_PI / 6 * c.d * c.d * c.d;
+    const double W = (c.screen ? c.push : 1.0) * (c.rho - c.rhoF) * V * c.g;
+    double lo = 0, hi = 1;
+    for (int k = 0; k < 200; ++k)
+    {
+        const double j = 0.5 * (lo + hi);
+        (couplingBeta(c, j / a) * j / (a * a) > W ? hi : lo) = j;
+    }
+    return 0.5 * (lo + hi);
+}
+
+// m/beta at rest in the layer [s].
+inline double couplingTau(const CouplingCase& c)
+{
+    return couplingMass(c) / couplingBeta(c, couplingFlux(c) / couplingAlpha(c));
+}
+
+// The predicted limit: frozenResponseLimit(m/beta, alpha), the step printed and enforced by
+// the solver (on the CFD step for end and mean, on the DEM step for response) [s].
+inline double couplingLimit(const CouplingCase& c)
+{
+    return frozenResponseLimit(couplingTau(c), couplingAlpha(c));
+}
+
+struct CouplingRun
+{
+    bool finite = true;
+    std::vector<double> mean;       // the layer's mean vertical velocity after each step [m/s]
+    double maxSpeed = 0;            // fastest particle over the run [m/s]
+};
+
+// One run: coupling step dt of n DEM steps (subSteps, default 20, or with the screen's
+// contacts enough to stay at half the contact limit); for `response` dt is the DEM step and a
+// coupling step has subSteps of them (default 20). Particle indices do not change in a run (no
+// sortSpatially, no transfer).
+inline CouplingRun couplingRun(const CouplingCase& c, double dt)
+{
+    const double a = couplingAlpha(c), r = (1 - a) / a, R = 0.5 * c.d;
+    const double j = couplingFlux(c), V = M_PI / 6 * c.d * c.d * c.d;
+    Material m = glass(c.rho, 840);
+    m.E = 1e7;                          // softened as the flagship's beads
+    m.e = 0.9;
+    m.mu = 0.3;
+    MaterialTable mats;
+    mats.add(m);
+    const bool response = c.scheme == "response";
+    // DEM step: a whole fraction of dt below the contact limit at the impact speed
+    DEMSettings s = quiet(dt);
+    s.gravity = {0, 0, -c.g};
+    s.maxImpactSpeed = 0.05;            // the layer's contacts see mm/s
+    double dtDEM = dt;
+    long n = c.subSteps > 0 ? c.subSteps : 20;
+    if (!response && c.screen)      // contacts: DEM steps of half the contact limit or less
+    {
+        System probe(mats, s);
+        ParticleInit p;
+        p.radius = R;
+        probe.addParticle(p);
+        probe.initialise();
+        const double lim = probe.stability().dtMechanical;
+        n = c.subSteps > 0 ? c.subSteps : long(std::ceil(dt / (0.5 * lim)));
+    }
+    if (!response) dtDEM = dt / n;
+    s.dt = dtDEM;
+    System sys(mats, s);
+    const double gap = 1.02 * c.d;     // lateral spacing: no side contacts, 0.02 d to the walls
+    const double L = c.nx * gap + 0.02 * c.d, H = (c.layers + 40) * c.d;
+    const double top = c.screen ? H - R : 0.5 * H + 0.5 * c.layers * c.d;
+    for (int k = 0; k < c.layers; ++k)
+        for (int iy = 0; iy < c.nx; ++iy)
+            for (int ix = 0; ix < c.nx; ++ix)
+            {
+                ParticleInit p;
+                p.radius = R;
+                p.x = {(ix + 0.5) * gap + 0.01 * c.d, (iy + 0.5) * gap + 0.01 * c.d,
+                       top - k * (c.screen ? c.d : gap)};
+                p.v = {0, 0, -c.perturbation * j / a};
+                sys.addParticle(p);
+            }
+    auto plane = [&](const char* name, Vec3 point, Vec3 normal)
+    {
+        PlaneWall w;
+        w.name = name;
+        w.point = point;
+        w.normal = normal;
+        sys.addWall(w);
+    };
+    plane("floor", {0, 0, 0}, {0, 0, 1});
+    if (c.screen) plane("screen", {0, 0, H}, {0, 0, -1});
+    plane("x0", {0, 0, 0}, {1, 0, 0});
+    plane("x1", {L, 0, 0}, {-1, 0, 0});
+    plane("y0", {0, 0, 0}, {0, 1, 0});
+    plane("y1", {0, L, 0}, {0, -1, 0});
+    const auto& p = sys.view();
+    const std::size_t N = p.x.size();
+    std::vector<double> z0(N);
+    std::vector<double> vRef(N);
+    for (std::size_t i = 0; i < N; ++i) vRef[i] = p.v[i].z;
+    // the fluid solve
+    auto solve = [&](bool begin)
+    {
+        double vm = 0;
+        for (std::size_t i = 0; i < N; ++i) vm += vRef[i] / N;
+        const double uf = (j - (1 - a) * vm) / a;
+        const System::CouplingFields h = sys.coupling();
+        double drag = 0;
+        for (std::size_t i = 0; i < N; ++i)
+        {
+            h.beta[i] = couplingBeta(c, std::abs(uf - p.v[i].z));
+            h.uFluid[i] = {0, 0, uf};
+            drag += h.beta[i] * (uf - vRef[i]) / N;
+        }
+        for (std::size_t i = 0; i < N; ++i) h.fExt[i] = {0, 0, r * drag + c.rhoF * V * c.g};
+        for (std::size_t i = 0; i < N; ++i) z0[i] = p.x[i].z;
+        if (response && begin)
+            sys.beginCollectiveResponse(std::vector<long>(N, 0), std::vector<double>(N, r));
+    };
+    CouplingRun out;
+    solve(false);       // the first forces, then the response from the initialised state
+    sys.initialise();
+    if (response)
+        sys.beginCollectiveResponse(std::vector<long>(N, 0), std::vector<double>(N, r));
+    for (int k = 0; k < c.steps; ++k)
+    {
+        sys.run(n);
+        double vm = 0;
+        for (std::size_t i = 0; i < N; ++i)
+        {
+            const double vi = c.scheme == "mean" ? (p.x[i].z - z0[i]) / (n * dtDEM) : p.v[i].z;
+            vRef[i] = vi;
+            vm += p.v[i].z / N;
+            out.maxSpeed = std::max(out.maxSpeed, norm(p.v[i]));
+        }
+        out.mean.push_back(vm);
+        if (!std::isfinite(vm) || out.maxSpeed > 1e3 * j / a) { out.finite = false; break; }
+        solve(true);
+    }
+    return out;
+}
+
+// d ln beta / d ln slip at rest in the layer (central difference) [-]: beta frozen at the
+// slip of the step's start makes the fluid force stiffer than the frozen-response law counts.
+inline double couplingSlipExponent(const CouplingCase& c)
+{
+    const double u = couplingFlux(c) / couplingAlpha(c), h = 1e-4;
+    return (std::log(couplingBeta(c, u * (1 + h))) - std::log(couplingBeta(c, u * (1 - h))))
+         / (std::log1p(h) - std::log1p(-h));
+}
+
+// Where the linear model of the scheme, with beta's slip exponent s, first grows: the ratio
+// dt / couplingLimit(c). Per coupling step, with e = exp(-dt/tau), q = (tau/dt)(1 - e),
+// k = 1/alpha^2 - 1, r = (1 - alpha)/alpha, w the deviation at the end of the step and v_m its
+// mean over the step, the frozen force is -beta F with
+//     end:   F = (k + s/alpha^2) w                 (g = e - (1 - e) F/w, grows below -1)
+//     mean:  F = (k + s r/alpha) v_m + (s/alpha) w
+// and w' = e w - (1 - e) F, v_m' = q w - (1 - q) F (the spectral radius reaches 1).
+// s = 0 gives frozenResponseLimit for end. response: 1 (its bound is the same law on the DEM
+// step; beta frozen over the coupling step adds a part that cannot grow for s < 1).
+inline double couplingModelRatio(const CouplingCase& c)
+{
+    if (c.scheme == "response") return 1.0;
+    const double a = couplingAlpha(c), k = 1 / (a * a) - 1, r = (1 - a) / a;
+    const double sx = couplingSlipExponent(c), tau = couplingTau(c), lim = couplingLimit(c);
+    auto radius = [&](double dt)
+    {
+        const double e = std::exp(-dt / tau), q = tau / dt * (1 - e);
+        double m11, m12, m21, m22;
+        if (c.scheme == "end")
+        {
+            const double K = k + sx / (a * a);
+            m11 = e - (1 - e) * K; m12 = 0; m21 = q - (1 - q) * K; m22 = 0;
+        }
+        else
+        {
+            const double Kv = k + sx * r / a, Kw = sx / a;
+            m11 = e - (1 - e) * Kw; m12 = -(1 - e) * Kv;
+            m21 = q - (1 - q) * Kw; m22 = -(1 - q) * Kv;
+        }
+        const double tr = m11 + m22, det = m11 * m22 - m12 * m21, disc = tr * tr - 4 * det;
+        if (disc < 0) return std::sqrt(det);
+        return 0.5 * (std::abs(tr) + std::sqrt(disc));
+    };
+    return failureRatio([&](double q) { return radius(q * lim) > 1; }, 1.0 / 64, 64, 16, 1e-6);
+}
+
+// At dt = ratio x couplingLimit(c), c.steps coupling steps from the initial kick:
+//   error (the blow-up measure)  the growth of the collective motion over the second half of
+//                                the run: the largest |mean velocity| in the last quarter of
+//                                the steps / the largest in the second quarter (after the
+//                                kick's transient); 1 = neither growing nor decaying
+//   stable                       the run stayed finite, and error <= 1 or the last quarter's
+//                                motion below the kick (a pressed layer keeps a bounded
+//                                rattle against the screen at some steps: not a blow-up)
+//   oscillates                   the mean velocity changed sign
+inline Sample couplingSample(const CouplingCase& c, double ratio)
+{
+    Sample s;
+    s.ratio = ratio;
+    s.dt = ratio * couplingLimit(c);
+    const CouplingRun run = couplingRun(c, s.dt);
+    const double v0 = c.perturbation * couplingFlux(c) / couplingAlpha(c);
+    const std::size_t n = run.mean.size(), N = std::size_t(c.steps);
+    double second = 0, last = 0;
+    for (std::size_t k = N / 4; k < std::min(n, N / 2); ++k) second = std::max(second, std::abs(run.mean[k]));
+    for (std::size_t k = 3 * N / 4; k < n; ++k) last = std::max(last, std::abs(run.mean[k]));
+    for (std::size_t k = 1; k < n; ++k)
+        if (run.mean[k] * run.mean[k - 1] < 0) s.oscillates = true;
+    const bool finite = run.finite && n == N;
+    s.error = finite ? (second > 0 ? last / second : 0) : std::numeric_limits<double>::infinity();
+    s.stable = finite && (s.error <= 1 || last < v0);
+    if (!finite) s.note = "diverged";
+    else if (!s.stable) s.note = "collective motion grows";
+    return s;
 }
 
 } // namespace thermalDEM::stability

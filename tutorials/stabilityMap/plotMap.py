@@ -24,19 +24,23 @@ prefix = sys.argv[3] if len(sys.argv) > 3 else "stabilityMap"
 rows = list(csv.DictReader(open(mapName)))
 fails = list(csv.DictReader(open(failName)))
 
-experiments = ["contact", "thermal", "drag"]
+experiments = ["contact", "thermal", "drag", "coupling"]
 titles = {
     "contact": "contact (velocity Verlet, elastic Hertz impact)\nlimit: dtMechanical = min(0.3 t_R, t_c/20)",
     "thermal": "particle temperature (convection to a fixed T_f)\nlimit: thermalExplicit = m c/(sum H + hS)",
     "drag": "drag, 100 um glass in air\nlimit: dragRelaxation = m/beta",
+    "coupling": "coupling, dense layer of 1 mm glass in water (alpha 0.476)\n"
+                "limit: -(m/beta) ln(1 - 2 alpha^2) (CFD step; DEM step for response)",
 }
 errLabel = {
     "contact": "|KE after / KE before - 1| (worst of 8 phases)",
     "thermal": "max |T - T_exact| / |T0 - T_f|",
     "drag": "max |v - v_ref| / v_terminal (fall from rest)",
+    "coupling": "growth of the layer's mean velocity over the run's second half",
 }
 # the growth criterion is the one the test asserts; overshoot onsets are drawn too
-failCriterion = {"contact": None, "thermal": "grows", "drag": "grows"}
+failCriterion = {"contact": None, "thermal": "grows", "drag": "grows",
+                 "coupling": "collective motion grows"}
 
 ERR_MIN, ERR_MAX = 1e-17, 1e3
 
@@ -68,12 +72,14 @@ def failureOf(exp, method, criterion=None):
 colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
 
 # ---- error panels
-fig, axes = plt.subplots(1, 3, figsize=(17, 5.6))
+fig, axes = plt.subplots(1, 4, figsize=(22, 5.8))
 for ax, exp in zip(axes, experiments):
     ax.axvspan(0.5, 2.0, color="0.92", zorder=0, label="factor 2 of the limit")
     ax.axvline(1.0, color="k", lw=1.5, label="advisor's limit")
     if exp == "contact":
         ax.axhline(1e-3, color="0.4", ls="--", lw=1, label="failure: 1e-3")
+    if exp == "coupling":
+        ax.axhline(1.0, color="0.4", ls="--", lw=1, label="failure: growth 1")
     for k, m in enumerate(methods(exp)):
         c = colours[k % len(colours)]
         pts = [r for r in rows if r["experiment"] == exp and r["method"] == m]
@@ -89,15 +95,20 @@ for ax, exp in zip(axes, experiments):
         f = failureOf(exp, m, failCriterion[exp])
         if f:
             ax.axvline(f, color=c, ls=":", lw=1.5)
+        p = failureOf(exp, m, "predicted: linear model, slip exponent")
+        if p and exp == "coupling":
+            ax.plot([p], [ERR_MAX], "v", ms=8, color=c)
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_ylim({"contact": 1e-7, "thermal": ERR_MIN, "drag": 1e-4}[exp], ERR_MAX * 3)
+    ax.set_ylim({"contact": 1e-7, "thermal": ERR_MIN, "drag": 1e-4, "coupling": 1e-6}[exp],
+                ERR_MAX * 3)
     ax.set_xlabel("dt / predicted limit")
     ax.set_ylabel(errLabel[exp])
     ax.set_title(titles[exp], fontsize=9)
     ax.grid(True, which="major", alpha=0.3)
     ax.legend(fontsize=7, loc="lower right")
-fig.suptitle("Stability map: o stable, x unstable; dotted: measured failure "
+fig.suptitle("Stability map: o stable, x unstable; dotted: measured failure; "
+             "triangle: the coupling's linear model with the drag's slip exponent "
              "(contact: |dE/E| > 1e-3; relaxations: a perturbation grows); "
              f"errors above {ERR_MAX:g} or infinite drawn at {ERR_MAX:g}", fontsize=9)
 fig.tight_layout()

@@ -13,7 +13,9 @@
 //               (to 1e-3); criteria: contact "|dE/E| > 1e-3 or gain/miss" (the test's) and
 //               "library detects energy gain" (System::diagnostics()); thermal and drag
 //               "grows" (the test's: a perturbation of the equilibrium grows) and "overshoots";
-//               restitution (damped impacts, e = 1, 0.9, 0.5) "|e_real - e| > 1e-3".
+//               restitution (damped impacts, e = 1, 0.9, 0.5) "|e_real - e| > 1e-3";
+//               coupling (a dense layer's collective motion, experiments.hpp) "collective
+//               motion grows".
 // The experiments are those of tests/stability/experiments.hpp (the test asserts on them).
 #include "experiments.hpp"
 
@@ -164,6 +166,36 @@ int main(int argc, char** argv)
         std::printf("  (drag: terminal speed %.4g m/s, Re_p %.3g, m/beta %.4g s)\n", terminalSpeed(c),
                     terminalSpeed(c) * c.d / c.nuF, lim);
     }
+    // Coupling: a dense layer's collective motion under the fluid's response frozen over the
+    // coupling step (end, mean) or applied at every DEM step (response), floating or pressed
+    // against a screen; against the solver's printed limit frozenResponseLimit(m/beta, alpha).
+    for (const bool screen : {false, true})
+        for (const char* scheme : {"end", "mean", "response"})
+        {
+            CouplingCase c;
+            c.scheme = scheme;
+            c.screen = screen;
+            if (screen && c.scheme == "response") continue;    // contacts bind the DEM step first
+            if (screen)         // DEM steps at the contact limit: a smaller layer, fewer steps
+            {
+                c.nx = 4;
+                c.layers = 3;
+                c.steps = 40;
+            }
+            const std::string method = std::string(scheme) + (screen ? " pressed" : " floating");
+            const double lim = couplingLimit(c);
+            for (double q : grid(0.125, screen ? 16 : 8)) row(map, "coupling", method, couplingSample(c, q), lim);
+            failure(fail, "coupling", method, "collective motion grows", lim,
+                    failureRatio([&](double q) { return !couplingSample(c, q).stable; }, 0.125,
+                                 screen ? 16 : 8));
+            if (!screen)
+            {
+                std::printf("  (coupling %s: d ln beta/d ln slip = %.3g)\n", method.c_str(),
+                            couplingSlipExponent(c));
+                failure(fail, "coupling", method, "predicted: linear model, slip exponent", lim,
+                        couplingModelRatio(c));
+            }
+        }
     std::fclose(map);
     std::fclose(fail);
     std::printf("wrote %s and %s (inf: no failure in the range scanned)\n", mapName.c_str(),
