@@ -197,8 +197,9 @@ TEST(StabilityMap, couplingResponseFailsAtTheDEMStepBound)
 // With the response frozen over the CFD step and the fluid answering the particles' mean
 // velocity over the step (the solver's `collectiveResponse no`), the printed limit is safe and
 // within the factor 2: observed 1.35. The linear model of that scheme with the drag's slip
-// exponent says 1.465; the observed failure is a slow growing oscillation whose first 80 steps
-// are not yet linear: within 15 % of the model.
+// exponent says 1.465 (its spectral radius is 0.98 at 1.35): the kick of 0.1 of the slip is
+// not small for a beta that varies with the slip, and the run's growth comes from that
+// nonlinearity; within 15 % of the model.
 TEST(StabilityMap, couplingSolverSchemeFailsWithinFactor2)
 {
     CouplingCase c;

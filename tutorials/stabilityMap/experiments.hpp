@@ -734,7 +734,8 @@ inline double couplingModelRatio(const CouplingCase& c)
 //   stable                       the run stayed finite, and error <= 1 or the last quarter's
 //                                motion below the kick (a pressed layer keeps a bounded
 //                                rattle against the screen at some steps: not a blow-up)
-//   oscillates                   the mean velocity changed sign
+//   oscillates                   the mean velocity changed sign (both sides above 1e-6 of the
+//                                kick: round-off about rest does not count)
 inline Sample couplingSample(const CouplingCase& c, double ratio)
 {
     Sample s;
@@ -747,7 +748,9 @@ inline Sample couplingSample(const CouplingCase& c, double ratio)
     for (std::size_t k = N / 4; k < std::min(n, N / 2); ++k) second = std::max(second, std::abs(run.mean[k]));
     for (std::size_t k = 3 * N / 4; k < n; ++k) last = std::max(last, std::abs(run.mean[k]));
     for (std::size_t k = 1; k < n; ++k)
-        if (run.mean[k] * run.mean[k - 1] < 0) s.oscillates = true;
+        if (run.mean[k] * run.mean[k - 1] < 0 && std::abs(run.mean[k]) > 1e-6 * v0
+            && std::abs(run.mean[k - 1]) > 1e-6 * v0)
+            s.oscillates = true;
     const bool finite = run.finite && n == N;
     s.error = finite ? (second > 0 ? last / second : 0) : std::numeric_limits<double>::infinity();
     s.stable = finite && (s.error <= 1 || last < v0);

@@ -79,7 +79,7 @@ for ax, exp in zip(axes, experiments):
     if exp == "contact":
         ax.axhline(1e-3, color="0.4", ls="--", lw=1, label="failure: 1e-3")
     if exp == "coupling":
-        ax.axhline(1.0, color="0.4", ls="--", lw=1, label="failure: growth 1")
+        ax.axhline(1.0, color="0.4", ls="--", lw=1, label="growth 1 (a failure when also above the kick)")
     for k, m in enumerate(methods(exp)):
         c = colours[k % len(colours)]
         pts = [r for r in rows if r["experiment"] == exp and r["method"] == m]
@@ -95,7 +95,7 @@ for ax, exp in zip(axes, experiments):
         f = failureOf(exp, m, failCriterion[exp])
         if f:
             ax.axvline(f, color=c, ls=":", lw=1.5)
-        p = failureOf(exp, m, "predicted: linear model, slip exponent")
+        p = failureOf(exp, m, "predicted: linear model with slip exponent")
         if p and exp == "coupling":
             ax.plot([p], [ERR_MAX], "v", ms=8, color=c)
     ax.set_xscale("log")

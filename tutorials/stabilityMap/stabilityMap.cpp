@@ -192,7 +192,7 @@ int main(int argc, char** argv)
             {
                 std::printf("  (coupling %s: d ln beta/d ln slip = %.3g)\n", method.c_str(),
                             couplingSlipExponent(c));
-                failure(fail, "coupling", method, "predicted: linear model, slip exponent", lim,
+                failure(fail, "coupling", method, "predicted: linear model with slip exponent", lim,
                         couplingModelRatio(c));
             }
         }
