@@ -380,13 +380,19 @@ inline double dragReference(const DragCase& c, double v, double t)
     return v;
 }
 
-// d ln beta / d ln slip at the terminal slip (central difference): the drag force
-// beta(|v|) v is stiffer than beta alone by the factor 1 + this.
+// d ln beta / d ln slip of a drag law beta(slip) at a slip (central difference) [-].
+inline double slipExponent(const std::function<double(double)>& beta, double slip)
+{
+    const double h = 1e-4;
+    return (std::log(beta(slip * (1 + h))) - std::log(beta(slip * (1 - h))))
+         / (std::log1p(h) - std::log1p(-h));
+}
+
+// d ln beta / d ln slip at the terminal slip: the drag force beta(|v|) v is stiffer than beta
+// alone by the factor 1 + this.
 inline double dragSlipExponent(const DragCase& c)
 {
-    const double vt = terminalSpeed(c), h = 1e-4;
-    return (std::log(dragBeta(c, vt * (1 + h))) - std::log(dragBeta(c, vt * (1 - h))))
-         / (std::log1p(h) - std::log1p(-h));
+    return slipExponent([&](double u) { return dragBeta(c, u); }, terminalSpeed(c));
 }
 
 // One fall at dt, speed v0 (negative: down) at the start, n steps; beta from the law at the
@@ -685,9 +691,8 @@ inline CouplingRun couplingRun(const CouplingCase& c, double dt)
 // slip of the step's start makes the fluid force stiffer than the frozen-response law counts.
 inline double couplingSlipExponent(const CouplingCase& c)
 {
-    const double u = couplingFlux(c) / couplingAlpha(c), h = 1e-4;
-    return (std::log(couplingBeta(c, u * (1 + h))) - std::log(couplingBeta(c, u * (1 - h))))
-         / (std::log1p(h) - std::log1p(-h));
+    return slipExponent([&](double u) { return couplingBeta(c, u); },
+                        couplingFlux(c) / couplingAlpha(c));
 }
 
 // Where the linear model of the scheme, with beta's slip exponent s, first grows: the ratio
