@@ -515,9 +515,10 @@ inline double failureRatio(const std::function<bool(double)>& fails, double lo, 
 //             fluid sees with `collectiveResponse no` (drag impulses, d(alpha)/dt from positions)
 //   response  as end, plus the library's CollectiveResponse at every DEM step (the solver's
 //             default); its bound is on the DEM step
-// Scenes: `screen`: a simple-cubic layer (touching spheres, alpha = 1 - pi/6) pushed by
-// 1.5 x its buoyant weight against a plane screen above it; otherwise the layer floats
-// (drag = buoyant weight) with no wall within reach.
+// Scenes: `screen`: columns of touching spheres (spaced 1.02 d sideways) pushed by 1.5 x their
+// buoyant weight against a plane screen above them; otherwise the layer floats (drag = buoyant
+// weight, spheres spaced 1.02 d, no contacts) with no wall within reach. In both, alpha is
+// held at 1 - pi/6 (simple cubic packing), a parameter of the model, not the layer's packing.
 struct CouplingCase
 {
     std::string scheme = "end";
@@ -530,7 +531,8 @@ struct CouplingCase
     double perturbation = 0.1;          // initial collective velocity, down, / the
                                         // interstitial speed j/alpha [-]
     int steps = 80;                     // coupling steps per run
-    int subSteps = 0;                   // DEM steps per coupling step (0: from the contact limit)
+    int subSteps = 0;                   // DEM steps per coupling step (0: from the contact
+                                        // limit with the screen, else 20)
 };
 
 inline double couplingAlpha(const CouplingCase&) { return 1 - M_PI / 6; }
