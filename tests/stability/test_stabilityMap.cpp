@@ -172,6 +172,14 @@ TEST(StabilityMap, exactDragStableFarBeyond)
 // The coupling limit -(m/beta) ln(1 - 2 alpha^2) (dem/collectiveResponse.hpp), on a dense layer
 // of 144 glass spheres in water (alpha 0.476, m/beta 5.5 ms) whose fluid the experiment solves
 // as the solver does, once per coupling step (experiments.hpp, "coupling").
+CouplingCase floatingLayer(const char* scheme)
+{
+    CouplingCase c;
+    c.scheme = scheme;
+    c.screen = false;
+    return c;
+}
+
 double couplingFailure(const CouplingCase& c, double lo, double hi)
 {
     return failureRatio([&](double q) { return !couplingSample(c, q).stable; }, lo, hi, 8,
@@ -184,9 +192,7 @@ double couplingFailure(const CouplingCase& c, double lo, double hi)
 // slowly and 80 coupling steps see them only from about 1.05): within 10 %.
 TEST(StabilityMap, couplingResponseFailsAtTheDEMStepBound)
 {
-    CouplingCase c;
-    c.scheme = "response";
-    c.screen = false;
+    const CouplingCase c = floatingLayer("response");
     const double f = couplingFailure(c, 0.5, 2);
     RecordProperty("failureRatio", std::to_string(f));
     expectWithinFactor2(f, "coupling, response at every DEM step");
@@ -202,9 +208,7 @@ TEST(StabilityMap, couplingResponseFailsAtTheDEMStepBound)
 // nonlinearity; within 15 % of the model.
 TEST(StabilityMap, couplingSolverSchemeFailsWithinFactor2)
 {
-    CouplingCase c;
-    c.scheme = "mean";
-    c.screen = false;
+    const CouplingCase c = floatingLayer("mean");
     const double f = couplingFailure(c, 0.5, 4);
     RecordProperty("failureRatio", std::to_string(f));
     expectWithinFactor2(f, "coupling, frozen over the CFD step (solver)");
@@ -219,9 +223,7 @@ TEST(StabilityMap, couplingSolverSchemeFailsWithinFactor2)
 // solver's: the law is not safe for it).
 TEST(StabilityMap, couplingEndOfStepSchemeFollowsTheSlipModel)
 {
-    CouplingCase c;
-    c.scheme = "end";
-    c.screen = false;
+    const CouplingCase c = floatingLayer("end");
     const double f = couplingFailure(c, 0.25, 4);
     RecordProperty("failureRatio", std::to_string(f));
     EXPECT_NEAR(f / couplingModelRatio(c), 1, 0.05);

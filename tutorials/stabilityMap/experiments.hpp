@@ -648,7 +648,7 @@ inline CouplingRun couplingRun(const CouplingCase& c, double dt)
     std::vector<double> vRef(N);
     for (std::size_t i = 0; i < N; ++i) vRef[i] = p.v[i].z;
     // the fluid solve
-    auto solve = [&](bool begin)
+    auto solve = [&]()
     {
         double vm = 0;
         for (std::size_t i = 0; i < N; ++i) vm += vRef[i] / N;
@@ -663,14 +663,17 @@ inline CouplingRun couplingRun(const CouplingCase& c, double dt)
         }
         for (std::size_t i = 0; i < N; ++i) h.fExt[i] = {0, 0, r * drag + c.rhoF * V * c.g};
         for (std::size_t i = 0; i < N; ++i) z0[i] = p.x[i].z;
-        if (response && begin)
+    };
+    // the response of one coupling step, from the state after its fluid solve
+    auto respond = [&]()
+    {
+        if (response)
             sys.beginCollectiveResponse(std::vector<long>(N, 0), std::vector<double>(N, r));
     };
     CouplingRun out;
-    solve(false);       // the first forces, then the response from the initialised state
+    solve();            // the first forces; the response needs the initialised state
     sys.initialise();
-    if (response)
-        sys.beginCollectiveResponse(std::vector<long>(N, 0), std::vector<double>(N, r));
+    respond();
     for (int k = 0; k < c.steps; ++k)
     {
         sys.run(n);
@@ -684,7 +687,8 @@ inline CouplingRun couplingRun(const CouplingCase& c, double dt)
         }
         out.mean.push_back(vm);
         if (!std::isfinite(vm) || out.maxSpeed > 1e3 * j / a) { out.finite = false; break; }
-        solve(true);
+        solve();
+        respond();
     }
     return out;
 }
