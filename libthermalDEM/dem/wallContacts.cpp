@@ -2,10 +2,10 @@
 
 #include "thermalDEM/dem/contact.hpp"
 #include "thermalDEM/dem/conduction.hpp"
+#include "thermalDEM/dem/gidIndex.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 namespace thermalDEM {
 
@@ -19,26 +19,31 @@ void rebuildList(WallList& L, const Particles& p, Candidates&& candidates)
     const std::size_t n = p.nOwned;
     WallList old;
     std::swap(old, L);
-    std::unordered_map<std::int64_t, std::size_t> oldOf;
-    for (std::size_t k = 0; k + 1 < old.start.size(); ++k)
-        if (old.start[k + 1] > old.start[k]) oldOf.emplace(old.ownerGid[k], k);
+    // the old segment of owner gid g: at the same index when the particles kept their order
+    // (no transfer or sort since the last build), else found by gid
+    const std::size_t nOld = old.start.empty() ? 0 : old.start.size() - 1;
+    bool sameOrder = nOld == n;
+    for (std::size_t i = 0; i < n && sameOrder; ++i) sameOrder = old.ownerGid[i] == p.gid[i];
+    std::vector<std::int64_t> oldGids;
+    if (!sameOrder && old.wall.size()) oldGids = old.ownerGid;
+    const GidIndex oldOf(oldGids);
     L.start.assign(n + 1, 0);
     L.ownerGid.assign(p.gid.begin(), p.gid.begin() + n);
+    L.wall.reserve(old.wall.size() + n / 8);
+    L.tri.reserve(old.wall.size() + n / 8);
+    L.state.reserve(old.wall.size() + n / 8);
     for (std::size_t i = 0; i < n; ++i)
     {
         std::uint32_t os = 0, oe = 0;
-        if (!oldOf.empty())
-        {
-            auto it = oldOf.find(p.gid[i]);
-            if (it != oldOf.end()) { os = old.start[it->second]; oe = old.start[it->second + 1]; }
-        }
+        const long o = sameOrder ? long(i) : oldOf.find(p.gid[i]);
+        if (o >= 0 && std::size_t(o) < nOld) { os = old.start[o]; oe = old.start[o + 1]; }
         candidates(i, [&](std::uint32_t w, std::uint32_t t)
         {
             L.wall.push_back(w);
             L.tri.push_back(t);
             ContactState st;
-            for (std::uint32_t o = os; o < oe; ++o)
-                if (old.wall[o] == w && old.tri[o] == t) { st = old.state[o]; break; }
+            for (std::uint32_t q = os; q < oe; ++q)
+                if (old.wall[q] == w && old.tri[q] == t) { st = old.state[q]; break; }
             L.state.push_back(st);
         });
         L.start[i + 1] = std::uint32_t(L.wall.size());
