@@ -7,6 +7,11 @@
 #include <cmath>
 #include <type_traits>
 
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
+#include <immintrin.h>
+#define THERMALDEM_AVX512_COMPACTION 1   // collect() compresses eight entries at a time
+#endif
+
 namespace thermalDEM {
 
 void PairContacts::Batch::resize(std::size_t m)
@@ -47,31 +52,65 @@ void PairContacts::compute(Particles& p, NeighbourList& nl, const PairTable& tab
 void PairContacts::collect(Particles& p, NeighbourList& nl, const PairTable& table,
                            ReleaseCheck& release, std::size_t e0, std::size_t e1)
 {
-    if (batch_.e.empty()) batch_.resize(Batch::chunk);
+    if (batch_.e.empty()) batch_.resize(Batch::chunk + Batch::slack);
     const double* x = &p.x.data()->x;
     const double* rad = p.radius.data();
     const std::uint32_t* __restrict own = nl.owner.data();
     const std::uint32_t* __restrict jl = nl.j.data();
-    std::uint8_t* __restrict touch = batch_.touch.data();
-    // (a) touching flags, vectorised over entries
-#pragma omp simd
-    for (std::size_t e = e0; e < e1; ++e)
-    {
-        const std::size_t i = own[e], k = jl[e];
-        const double dx = x[3 * i] - x[3 * k], dy = x[3 * i + 1] - x[3 * k + 1];
-        const double dz = x[3 * i + 2] - x[3 * k + 2], R = rad[i] + rad[k];
-        touch[e - e0] = dx * dx + dy * dy + dz * dz < R * R;
-    }
-    // (b) branch-free compaction (touching is a coin toss in a dense bed)
     std::uint32_t* __restrict bi = batch_.i.data();
     std::uint32_t* __restrict be = batch_.e.data();
     std::uint32_t* __restrict bk = batch_.k.data();
     std::uint32_t* __restrict rel = batch_.released.data();
     std::uint8_t* __restrict was = nl.wasTouching.data();
-    std::size_t nc = 0, nr = 0;
-    for (std::size_t e = e0; e < e1; ++e)
+    std::size_t nc = 0, nr = 0, e = e0;
+#ifdef THERMALDEM_AVX512_COMPACTION
+    // (a, b) eight entries at a time: the touching test, then the touching entries and the
+    // ended contacts compressed in registers and stored whole (the lanes past the count are
+    // overwritten by the next store; the arrays have Batch::slack entries to spare)
+    const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    const __m512d zero = _mm512_setzero_pd();
+    auto gather = [zero](__m256i index, const double* base)
+    { return _mm512_mask_i32gather_pd(zero, __mmask8(0xff), index, base, 8); };
+    for (; e + 8 <= e1; e += 8)
     {
-        const std::uint8_t t = touch[e - e0];
+        const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(own + e));
+        const __m256i vk = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(jl + e));
+        const __m256i i3 = _mm256_add_epi32(vi, _mm256_add_epi32(vi, vi));
+        const __m256i k3 = _mm256_add_epi32(vk, _mm256_add_epi32(vk, vk));
+        const __m512d dx = _mm512_sub_pd(gather(i3, x), gather(k3, x));
+        const __m512d dy = _mm512_sub_pd(gather(i3, x + 1), gather(k3, x + 1));
+        const __m512d dz = _mm512_sub_pd(gather(i3, x + 2), gather(k3, x + 2));
+        const __m512d R = _mm512_add_pd(gather(vi, rad), gather(vk, rad));
+        const __m512d d2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+        const __mmask8 t = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(R, R), _CMP_LT_OQ);
+        const __m256i ve = _mm256_add_epi32(_mm256_set1_epi32(int(e)), lane);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(bi + nc), _mm256_maskz_compress_epi32(t, vi));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(be + nc), _mm256_maskz_compress_epi32(t, ve));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(bk + nc), _mm256_maskz_compress_epi32(t, vk));
+        nc += std::size_t(__builtin_popcount(unsigned(t)));
+        const __m128i w = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(was + e));
+        const __mmask8 ended = __mmask8(_mm_test_epi8_mask(w, w)) & __mmask8(~t);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(rel + nr),
+                            _mm256_maskz_compress_epi32(ended, ve));
+        nr += std::size_t(__builtin_popcount(unsigned(ended)));
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(was + e), _mm_maskz_set1_epi8(t, 1));
+    }
+#endif
+    // (a) touching flags of the rest, vectorised over entries
+    std::uint8_t* __restrict touch = batch_.touch.data();
+    const std::size_t eA = e;
+#pragma omp simd
+    for (std::size_t f = eA; f < e1; ++f)
+    {
+        const std::size_t i = own[f], k = jl[f];
+        const double dx = x[3 * i] - x[3 * k], dy = x[3 * i + 1] - x[3 * k + 1];
+        const double dz = x[3 * i + 2] - x[3 * k + 2], R = rad[i] + rad[k];
+        touch[f - eA] = dx * dx + dy * dy + dz * dz < R * R;
+    }
+    // (b) branch-free compaction (touching is a coin toss in a dense bed)
+    for (; e < e1; ++e)
+    {
+        const std::uint8_t t = touch[e - eA];
         bi[nc] = own[e];
         be[nc] = std::uint32_t(e);
         bk[nc] = jl[e];
