@@ -41,22 +41,28 @@ struct RelaxWeights
     double h = 0, dt = 0;
 };
 
+// Bring the weights of the owned particles up to their present rates and this dt: before the
+// sweeps below, after anything changed beta, hS, a mass or heat capacity, or the order.
+void refreshWeights(const Particles& p, double dt, TemperatureIntegrator integrator,
+                    RelaxWeights& w);
+
+// The sweeps use the weights as they are (refreshWeights() with the same dt and integrator).
 // First half kick and drift of the owned particles; returns true when one of them moved more
 // than half the skin (squared distance > halfSkin2) from its position in xBuild (nullptr: no
 // positions to compare with, returns true).
 bool kickDrift(Particles& p, double dt, const Vec3& gravity, const Vec3* xBuild, double halfSkin2,
-               RelaxWeights& w);
+               const RelaxWeights& w);
 
 // Second half kick and the temperature update of the owned particles.
 void kickHeat(Particles& p, double dt, const Vec3& gravity, TemperatureIntegrator integrator,
-              RelaxWeights& w);
+              const RelaxWeights& w);
 
 // kickHeat of one step and kickDrift of the next in one pass over the particles (the forces do
 // not change in between): the same arithmetic per particle as the two calls, one sweep of the
 // arrays instead of two. Returns kickDrift's skin check.
 bool kickHeatKickDrift(Particles& p, double dt, const Vec3& gravity,
                        TemperatureIntegrator integrator, const Vec3* xBuild, double halfSkin2,
-                       RelaxWeights& w);
+                       const RelaxWeights& w);
 
 // A step of dt of the owned particles held in place (a frozen bed): nothing moves; the drag
 // impulse they resist with, fluidImpulse = beta dt (uFluid - v) [N s], and the temperature

@@ -163,7 +163,10 @@ void System::run(long n)
     if (!initialised_) initialise();
     const double dt = set_.dt;
     const double halfSkin2 = 0.25 * set_.skin * set_.skin;        // (skin/2)^2
-    // First half kick and drift in one pass, with the skin check of the owned particles.
+    // The exact-integration weights of this run's rates (frozen over it: the caller sets
+    // beta, hS between runs). First half kick and drift in one pass, with the skin check of
+    // the owned particles.
+    refreshWeights(p_, dt, integrator_, relax_);
     bool moved = kickDrift(p_, dt, set_.gravity, nl_.buildPositions(p_), halfSkin2, relax_);
     for (long k = 0; k < n; ++k)
     {
