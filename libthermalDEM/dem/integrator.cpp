@@ -1,5 +1,6 @@
 #include "thermalDEM/dem/integrator.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace thermalDEM {
@@ -18,117 +19,126 @@ void prepare(RelaxWeights& w, std::size_t n, double h, double dt)
     }
 }
 
-// The owned particles' arrays as flat doubles (3 per Vec3) for the sweeps below:
-// component-wise arithmetic, selects instead of branches. (GCC 12 does not vectorise these
-// sweeps all the same: the stride-3 accesses; the selects keep the loop free of branches.)
-struct Arrays
-{
-    double* __restrict x; double* __restrict v; double* __restrict om;
-    double* __restrict f; double* __restrict tq; double* __restrict fi;
-    const double* __restrict fe; const double* __restrict uf;
-    const double* __restrict im; const double* __restrict ms; const double* __restrict ii;
-    const double* __restrict be;
-    double* __restrict T; double* __restrict Q; double* __restrict fh;
-    const double* __restrict hS; const double* __restrict TF; const double* __restrict ic;
-    const double* __restrict qe;
-    const double* __restrict kw; const double* __restrict hw;
+// The sweeps of the owned particles, in blocks of B particles so that the compiler can
+// vectorise them: a particle's scalars (1/m, beta, ...) are first copied to each of its three
+// components in small buffers, then the kicks and the drift run over the block's components
+// (flat doubles, stride 1) and the temperature over its particles; a select stands for the
+// branch on beta 0. Per particle the arithmetic is that of one particle at a time.
+enum class Sweep { kickDrift, kickHeat, kickHeatKickDrift };
 
-    Arrays(Particles& p, const RelaxWeights& w)
-    :
-        x(&p.x.data()->x), v(&p.v.data()->x), om(&p.omega.data()->x), f(&p.f.data()->x),
-        tq(&p.torque.data()->x), fi(&p.fluidImpulse.data()->x), fe(&p.fExt.data()->x),
-        uf(&p.uFluid.data()->x), im(p.invMass.data()), ms(p.mass.data()),
-        ii(p.invInertia.data()), be(p.beta.data()), T(p.T.data()), Q(p.Q.data()),
-        fh(p.fluidHeat.data()), hS(p.hS.data()), TF(p.TFluid.data()),
-        ic(p.invHeatCapacity.data()), qe(p.qExt.data()), kw(w.kickW.data()),
-        hw(w.heatW.data())
-    {}
-};
-
-// Half kick of particle i: v += h (f/m + g), drag exactly; omega += h torque/I.
-//   dv/dt = a + k (u_f - v), k = beta/m, integrated exactly over h with a frozen:
-//   dv = h phi(k h) (a + k (u_f - v)); without drag (beta 0) dv = h a.
-__attribute__((always_inline)) inline void kick(const Arrays& A, std::size_t i, double h,
-                                                const double* g)
+template<Sweep S, bool Exponential>
+bool sweep(Particles& p, const RelaxWeights& w, double dt, const Vec3& gravity,
+           const double* __restrict xb, double halfSkin2)
 {
-    const double im = A.im[i], b = A.be[i], k = b * im, m = A.ms[i], w = A.kw[i];
-    for (int c = 0; c < 3; ++c)
-    {
-        const std::size_t q = 3 * i + c;
-        const double a = im * A.f[q] + g[c];
-        const double dv = b == 0 ? h * a : w * (a + k * (A.uf[q] - A.v[q]));
-        A.v[q] += dv;
-        A.fi[q] = b == 0 ? A.fi[q] : A.fi[q] + (m * dv - h * (A.f[q] + m * g[c]));
-    }
-    const double hi = h * A.ii[i];
-    for (int c = 0; c < 3; ++c) A.om[3 * i + c] += hi * A.tq[3 * i + c];
-}
-
-// Temperature of particle i over dt with the heat rate Q of this step.
-template<bool Exponential>
-__attribute__((always_inline)) inline void heat(const Arrays& A, std::size_t i, double dt)
-{
-    if (!Exponential)
-    {
-        // seed eq. 14: T += dt/(m c) (sum H (T_j - T_i) + hS (T_f - T_i) + other heat rates)
-        const double qc = A.hS[i] * (A.TF[i] - A.T[i]);
-        A.T[i] += dt * A.ic[i] * (A.Q[i] + qc);
-        A.fh[i] += dt * qc;
-    }
-    else
-    {
-        // m c dT/dt = Q + hS (T_f - T): exact for the linear convective relaxation, Q frozen.
-        const double ic = A.ic[i];
-        const double gr = A.hS[i] * ic;
-        const double dT = A.hw[i] * (A.Q[i] * ic + gr * (A.TF[i] - A.T[i]));
-        A.T[i] += dT;
-        A.fh[i] += dT / ic - dt * A.Q[i];
-    }
-}
-
-// Drift of particle i and the start of this step's sums; returns whether it moved more than
-// half the skin from xb (xb nullptr: false).
-__attribute__((always_inline)) inline bool drift(const Arrays& A, std::size_t i, double dt,
-                                                 const double* __restrict xb, double halfSkin2)
-{
-    double d2 = 0;
-    for (int c = 0; c < 3; ++c)
-    {
-        const std::size_t q = 3 * i + c;
-        A.x[q] += dt * A.v[q];
-        if (xb) { const double d = A.x[q] - xb[q]; d2 += d * d; }
-        A.f[q] = A.fe[q];
-        A.tq[q] = 0;
-    }
-    A.Q[i] = A.qe[i];
-    return d2 > halfSkin2;
-}
-
-template<bool Exponential>
-void kickHeatSweep(const Arrays& A, std::size_t n, double h, double dt, const double* g)
-{
-#pragma omp simd
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        kick(A, i, h, g);
-        heat<Exponential>(A, i, dt);
-    }
-}
-
-template<bool Exponential>
-bool kickHeatKickDriftSweep(const Arrays& A, std::size_t n, double h, double dt, const double* g,
-                            const double* xb, double halfSkin2)
-{
+    constexpr std::size_t B = 128;
+    alignas(64) double imq[3 * B], mq[3 * B], hiq[3 * B], kq[3 * B], wq[3 * B], bq[3 * B];
+    alignas(64) double gq[3 * B];
+    for (std::size_t c = 0; c < 3 * B; ++c) gq[c] = c % 3 == 0 ? gravity.x : c % 3 == 1 ? gravity.y : gravity.z;
+    const double h = 0.5 * dt;
+    const std::size_t n = p.nOwned;
+    const double* __restrict invMass = p.invMass.data();
+    const double* __restrict mass = p.mass.data();
+    const double* __restrict invInertia = p.invInertia.data();
+    const double* __restrict beta = p.beta.data();
+    const double* __restrict kw = w.kickW.data();
+    double* __restrict T = p.T.data();
+    double* __restrict Q = p.Q.data();
+    double* __restrict fh = p.fluidHeat.data();
+    const double* __restrict hS = p.hS.data();
+    const double* __restrict TF = p.TFluid.data();
+    const double* __restrict invHeat = p.invHeatCapacity.data();
+    const double* __restrict qe = p.qExt.data();
+    const double* __restrict hw = w.heatW.data();
     int moved = 0;
-#pragma omp simd reduction(|:moved)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i0 = 0; i0 < n; i0 += B)
     {
-        kick(A, i, h, g);                   // end of this step
-        heat<Exponential>(A, i, dt);
-        kick(A, i, h, g);                   // start of the next
-        moved |= drift(A, i, dt, xb, halfSkin2);
+        const std::size_t nb = std::min(B, n - i0), mb = 3 * nb;
+        for (std::size_t j = 0; j < nb; ++j)
+        {
+            const std::size_t i = i0 + j;
+            const double im = invMass[i], b = beta[i];
+            for (std::size_t c = 3 * j; c < 3 * j + 3; ++c)
+            {
+                imq[c] = im; bq[c] = b; kq[c] = b * im; mq[c] = mass[i]; wq[c] = kw[i];
+                hiq[c] = h * invInertia[i];
+            }
+        }
+        // the block's components
+        double* __restrict x = &p.x[i0].x;
+        double* __restrict v = &p.v[i0].x;
+        double* __restrict om = &p.omega[i0].x;
+        double* __restrict f = &p.f[i0].x;
+        double* __restrict tq = &p.torque[i0].x;
+        double* __restrict fi = &p.fluidImpulse[i0].x;
+        const double* __restrict fe = &p.fExt[i0].x;
+        const double* __restrict uf = &p.uFluid[i0].x;
+        // Half kick of component q: v += h (f/m + g), drag exactly; omega += h torque/I.
+        //   dv/dt = a + k (u_f - v), k = beta/m, integrated exactly over h with a frozen:
+        //   dv = h phi(k h) (a + k (u_f - v)); without drag (beta 0) dv = h a.
+        auto kick = [&](std::size_t q)
+        {
+            const double a = imq[q] * f[q] + gq[q];
+            const double dv = bq[q] == 0 ? h * a : wq[q] * (a + kq[q] * (uf[q] - v[q]));
+            v[q] += dv;
+            fi[q] = bq[q] == 0 ? fi[q] : fi[q] + (mq[q] * dv - h * (f[q] + mq[q] * gq[q]));
+            om[q] += hiq[q] * tq[q];
+        };
+        if (S != Sweep::kickDrift)
+        {
+#pragma omp simd
+            for (std::size_t q = 0; q < mb; ++q) kick(q);             // end of this step
+#pragma omp simd
+            for (std::size_t i = i0; i < i0 + nb; ++i)
+            {
+                // temperature over dt with the heat rate Q of this step
+                if (!Exponential)
+                {
+                    // seed eq. 14: T += dt/(m c) (sum H (T_j - T_i) + hS (T_f - T_i) + others)
+                    const double qc = hS[i] * (TF[i] - T[i]);
+                    T[i] += dt * invHeat[i] * (Q[i] + qc);
+                    fh[i] += dt * qc;
+                }
+                else
+                {
+                    // m c dT/dt = Q + hS (T_f - T): exact for the convective relaxation, Q frozen
+                    const double ic = invHeat[i];
+                    const double gr = hS[i] * ic;
+                    const double dT = hw[i] * (Q[i] * ic + gr * (TF[i] - T[i]));
+                    T[i] += dT;
+                    fh[i] += dT / ic - dt * Q[i];
+                }
+            }
+        }
+        if (S == Sweep::kickHeat) continue;
+        // the start of the next step: half kick, drift, the old forces used up
+#pragma omp simd
+        for (std::size_t q = 0; q < mb; ++q)
+        {
+            kick(q);
+            x[q] += dt * v[q];
+            f[q] = fe[q];
+            tq[q] = 0;
+        }
+        for (std::size_t i = i0; i < i0 + nb; ++i) Q[i] = qe[i];
+        if (!xb) continue;
+        for (std::size_t i = i0; i < i0 + nb; ++i)
+        {
+            const double dx = p.x[i].x - xb[3 * i], dy = p.x[i].y - xb[3 * i + 1];
+            const double dz = p.x[i].z - xb[3 * i + 2];
+            moved |= dx * dx + dy * dy + dz * dz > halfSkin2;
+        }
     }
     return moved;
+}
+
+template<Sweep S>
+bool sweep(Particles& p, const RelaxWeights& w, double dt, const Vec3& gravity,
+           TemperatureIntegrator integrator, const Vec3* xBuild, double halfSkin2)
+{
+    const double* xb = xBuild ? &xBuild->x : nullptr;
+    return integrator == TemperatureIntegrator::exponential
+         ? sweep<S, true>(p, w, dt, gravity, xb, halfSkin2)
+         : sweep<S, false>(p, w, dt, gravity, xb, halfSkin2);
 }
 
 } // namespace
@@ -163,43 +173,23 @@ const Selector<TemperatureIntegrator>& temperatureIntegrators()
 bool kickDrift(Particles& p, double dt, const Vec3& gravity, const Vec3* xBuild, double halfSkin2,
                const RelaxWeights& w)
 {
-    const double h = 0.5 * dt;
-    const double g[3] = {gravity.x, gravity.y, gravity.z};
-    const Arrays A(p, w);
-    const double* xb = xBuild ? &xBuild->x : nullptr;
-    int moved = xBuild == nullptr;
-    const std::size_t n = p.nOwned;
-#pragma omp simd reduction(|:moved)
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        kick(A, i, h, g);
-        moved |= drift(A, i, dt, xb, halfSkin2);      // the old forces are used up
-    }
-    return moved;
+    // (the temperature integrator plays no part in a kick and a drift)
+    return sweep<Sweep::kickDrift>(p, w, dt, gravity, TemperatureIntegrator::explicitEuler,
+                                   xBuild, halfSkin2) || xBuild == nullptr;
 }
 
 void kickHeat(Particles& p, double dt, const Vec3& gravity, TemperatureIntegrator integrator,
               const RelaxWeights& w)
 {
-    const double g[3] = {gravity.x, gravity.y, gravity.z};
-    const Arrays A(p, w);
-    if (integrator == TemperatureIntegrator::exponential)
-        kickHeatSweep<true>(A, p.nOwned, 0.5 * dt, dt, g);
-    else
-        kickHeatSweep<false>(A, p.nOwned, 0.5 * dt, dt, g);
+    sweep<Sweep::kickHeat>(p, w, dt, gravity, integrator, nullptr, 0);
 }
 
 bool kickHeatKickDrift(Particles& p, double dt, const Vec3& gravity,
                        TemperatureIntegrator integrator, const Vec3* xBuild, double halfSkin2,
                        const RelaxWeights& w)
 {
-    const double g[3] = {gravity.x, gravity.y, gravity.z};
-    const Arrays A(p, w);
-    const double* xb = xBuild ? &xBuild->x : nullptr;
-    const bool moved = integrator == TemperatureIntegrator::exponential
-        ? kickHeatKickDriftSweep<true>(A, p.nOwned, 0.5 * dt, dt, g, xb, halfSkin2)
-        : kickHeatKickDriftSweep<false>(A, p.nOwned, 0.5 * dt, dt, g, xb, halfSkin2);
-    return moved || xBuild == nullptr;
+    return sweep<Sweep::kickHeatKickDrift>(p, w, dt, gravity, integrator, xBuild, halfSkin2)
+        || xBuild == nullptr;
 }
 
 void holdStep(Particles& p, double dt)
