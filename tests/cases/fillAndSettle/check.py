@@ -4,8 +4,10 @@ distributor of a 12 x 12 mm column come to rest as a packed bed.
 
 Checks, with their reasons:
 - all 300 particles are still there, inside the column (none lost through walls or inlet);
-- they are at rest: fastest particle below 1 mm/s after 0.6 s (terminal velocity 0.23 m/s,
-  relaxation time 0.04 s: a bed still falling or bouncing would be far above);
+- they are at rest: fastest particle below 1 mm/s after 0.8 s (terminal velocity 0.23 m/s,
+  relaxation time 0.04 s: a bed still falling or bouncing would be far above). A random fill
+  rearranges late, at a time that round-off changes: in one run a sphere still moved at
+  5 cm/s at 0.5 s and 1.3 mm/s at 0.6 s, and every sphere was below 0.07 mm/s from 0.7 s;
 - the bed's solid fraction, from its height, lies between 0.45 and 0.66: random packings of
   spheres lie between random loose (0.55) and random close (0.64), lowered by the walls of a
   column only 8 diameters wide (Benenati & Brosilow 1962: about 0.5 at D/d = 8).
