@@ -48,6 +48,9 @@ void rebuildList(WallList& L, const Particles& p, Candidates&& candidates)
         });
         L.start[i + 1] = std::uint32_t(L.wall.size());
     }
+    L.owner.resize(L.wall.size());
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::uint32_t e = L.start[i]; e < L.start[i + 1]; ++e) L.owner[e] = std::uint32_t(i);
 }
 
 // One particle-wall contact of particle i: normal n (wall -> particle), overlap delta.
@@ -156,29 +159,57 @@ void WallContacts::planeForces(Particles& p, const std::vector<PlaneWall>& plane
                                ReleaseCheck& release, EnergyLedger& ledger)
 {
     const std::size_t n = planeList_.start.empty() ? 0 : p.nOwned;
+    if (n == 0) return;
     const KernelOptions opt = kernelOptions(pass);
-    for (std::size_t i = 0; i < n; ++i)
+    // (a) every entry's distance and whether it acts (touching now, or touching before:
+    // released), over all entries at once; most entries are a skin away from their plane
+    const std::size_t m = planeList_.start[n];
+    planeDist_.resize(m);
+    planeAct_.resize(m);
+    planeActive_.resize(m);
+    double* __restrict dist = planeDist_.data();
+    std::uint8_t* __restrict act = planeAct_.data();
+    const std::uint32_t* __restrict own = planeList_.owner.data();
+    const std::uint32_t* __restrict wl = planeList_.wall.data();
+    const ContactState* __restrict st = planeList_.state.data();
+    const double* __restrict x = &p.x.data()->x;
+    const double* __restrict rad = p.radius.data();
+    const PlaneWall* W = planes.data();
+#pragma omp simd
+    for (std::size_t e = 0; e < m; ++e)
     {
+        const std::size_t i = own[e];
+        const PlaneWall& w = W[wl[e]];
+        const Vec3 xi{x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+        const double d = signedDistance(w, xi);
+        dist[e] = d;
+        act[e] = (d < rad[i]) | (st[e].vn0 != 0);
+    }
+    // (b) those entries, in order (each particle's contacts in the order of its list)
+    std::uint32_t* __restrict active = planeActive_.data();
+    std::size_t na = 0;
+    for (std::size_t e = 0; e < m; ++e)
+    {
+        active[na] = std::uint32_t(e);
+        na += act[e];
+    }
+    // (c) the contact law, or the check of a contact that ended
+    for (std::size_t a = 0; a < na; ++a)
+    {
+        const std::uint32_t e = active[a];
+        const std::size_t i = own[e];
         const double ri = p.radius[i];
-        for (std::uint32_t e = planeList_.start[i]; e < planeList_.start[i + 1]; ++e)
+        const PlaneWall& Wp = planes[wl[e]];
+        ContactState& s = planeList_.state[e];
+        if (dist[e] >= ri)
         {
-            const std::uint32_t wl = planeList_.wall[e];
-            const PlaneWall& W = planes[wl];
-            const double dist = signedDistance(W, p.x[i]);
-            ContactState& s = planeList_.state[e];
-            if (dist >= ri)
-            {
-                if (s.vn0 != 0)
-                {
-                    const double e = table.plane(wl, p.material[i]).e;
-                    release.release(s.vn0, dot(p.v[i], W.normal), e, W.name.c_str(), i, -1, p);
-                    s = ContactState();
-                }
-                continue;
-            }
-            const PairKernel& K = table.plane(wl, p.material[i]);
-            wallContact(p, i, W.normal, ri - dist, K, s, opt, W.thermal, pass, ledger);
+            const double er = table.plane(wl[e], p.material[i]).e;
+            release.release(s.vn0, dot(p.v[i], Wp.normal), er, Wp.name.c_str(), i, -1, p);
+            s = ContactState();
+            continue;
         }
+        const PairKernel& K = table.plane(wl[e], p.material[i]);
+        wallContact(p, i, Wp.normal, ri - dist[e], K, s, opt, Wp.thermal, pass, ledger);
     }
 }
 

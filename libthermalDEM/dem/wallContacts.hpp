@@ -24,6 +24,7 @@ struct WallList
     std::vector<std::uint32_t> start, wall, tri;
     std::vector<ContactState> state;
     std::vector<std::int64_t> ownerGid;     // gid of each owner index at the build
+    std::vector<std::uint32_t> owner;       // owner index of each entry
 
     bool built(std::size_t i) const { return i + 1 < start.size(); }
 };
@@ -51,6 +52,10 @@ public:
 
 private:
     WallList planeList_, triList_;
+    // scratch of planeForces: each entry's distance, the entries to act on
+    std::vector<double> planeDist_;
+    std::vector<std::uint8_t> planeAct_;
+    std::vector<std::uint32_t> planeActive_;
 
     void planeForces(Particles& p, const std::vector<PlaneWall>& planes, const PairTable& table,
                      const ContactPass& pass, ReleaseCheck& release, EnergyLedger& ledger);
