@@ -23,7 +23,8 @@ void prepare(RelaxWeights& w, std::size_t n, double h, double dt)
 // vectorise them: a particle's scalars (1/m, beta, ...) are first copied to each of its three
 // components in small buffers, then the kicks and the drift run over the block's components
 // (flat doubles, stride 1) and the temperature over its particles; a select stands for the
-// branch on beta 0. Per particle the arithmetic is that of one particle at a time.
+// branch on beta 0. Per particle the same operations as one particle at a time (how the
+// compiler fuses multiply-adds may differ: round-off).
 enum class Sweep { kickDrift, kickHeat, kickHeatKickDrift };
 
 template<Sweep S, bool Exponential>
@@ -33,7 +34,8 @@ bool sweep(Particles& p, const RelaxWeights& w, double dt, const Vec3& gravity,
     constexpr std::size_t B = 128;
     alignas(64) double imq[3 * B], mq[3 * B], hiq[3 * B], kq[3 * B], wq[3 * B], bq[3 * B];
     alignas(64) double gq[3 * B];
-    for (std::size_t c = 0; c < 3 * B; ++c) gq[c] = c % 3 == 0 ? gravity.x : c % 3 == 1 ? gravity.y : gravity.z;
+    for (std::size_t c = 0; c < 3 * B; ++c)
+        gq[c] = c % 3 == 0 ? gravity.x : c % 3 == 1 ? gravity.y : gravity.z;
     const double h = 0.5 * dt;
     const std::size_t n = p.nOwned;
     const double* __restrict invMass = p.invMass.data();
