@@ -293,6 +293,9 @@ bool System::restoreGhostHistory(std::int64_t gid, const std::vector<HistoryReco
 void System::refreshGhosts(const std::vector<std::size_t>& index,
                            const std::vector<GhostState>& state)
 {
+    if (state.size() != index.size())
+        throw InputError("refreshGhosts", "states", str(state.size()),
+                         "one per ghost index (" + str(index.size()) + ")");
     for (std::size_t k = 0; k < index.size(); ++k)
     {
         const std::size_t g = index[k];

@@ -186,7 +186,10 @@ void Foam::halo::refresh()
     // After the drift of a sub-step: the ghosts' x, v (half-step), omega and T from their
     // owners, which have just drifted the same way; the force pass then sees equal states.
     // Point to point, non-blocking, with the sizes fixed at the last ghost exchange (no size
-    // exchange: this runs every DEM sub-step).
+    // exchange: this runs every DEM sub-step). The states travel as the System's GhostState
+    // (10 doubles each), received where refreshGhosts() reads them.
+    using GhostState = thermalDEM::System::GhostState;
+    static_assert(sizeof(GhostState) == motionWidth*sizeof(double), "10 doubles, no padding");
     const auto& P = sys_.view();
     const label start = UPstream::nRequests();
     const int tag = UPstream::msgType() + 7;
@@ -194,50 +197,39 @@ void Foam::halo::refresh()
     refreshSend_.resize(domains_.size());
     for (std::size_t k = 0; k < domains_.size(); ++k)
     {
-        List<scalar>& buf = refreshRecv_[k];
-        buf.setSize(motionWidth*domains_[k].ghost.size());
+        std::vector<GhostState>& buf = refreshRecv_[k];
+        buf.resize(domains_[k].ghost.size());
         if (buf.empty()) continue;
         UIPstream::read
         (
             UPstream::commsTypes::nonBlocking, domains_[k].proc,
-            reinterpret_cast<char*>(buf.data()), buf.byteSize(), tag
+            reinterpret_cast<char*>(buf.data()), buf.size()*sizeof(GhostState), tag
         );
     }
     for (std::size_t k = 0; k < domains_.size(); ++k)
     {
         const neighbourDomain& d = domains_[k];
-        List<scalar>& buf = refreshSend_[k];
-        buf.setSize(motionWidth*d.send.size());
+        std::vector<GhostState>& buf = refreshSend_[k];
+        buf.resize(d.send.size());
         if (buf.empty()) continue;
-        label m = 0;
-        for (std::size_t i : d.send)
+        for (std::size_t m = 0; m < d.send.size(); ++m)
         {
-            putMotion(buf.data() + m, P, i);
-            m += motionWidth;
+            const std::size_t i = d.send[m];
+            buf[m] = {P.x[i], P.v[i], P.omega[i], P.T[i]};
         }
         UOPstream::write
         (
             UPstream::commsTypes::nonBlocking, d.proc,
-            reinterpret_cast<const char*>(buf.cdata()), buf.byteSize(), tag
+            reinterpret_cast<const char*>(buf.data()), buf.size()*sizeof(GhostState), tag
         );
     }
     const auto tWait = std::chrono::steady_clock::now();
     UPstream::waitRequests(start);
     const auto tReceived = std::chrono::steady_clock::now();
-    refreshIndex_.clear();
-    refreshState_.clear();
     for (std::size_t k = 0; k < domains_.size(); ++k)
     {
-        const List<scalar>& buf = refreshRecv_[k];
-        label m = 0;
-        for (std::size_t g : domains_[k].ghost)
-        {
-            refreshIndex_.push_back(g);
-            refreshState_.push_back(getMotion(buf.cdata() + m));
-            m += motionWidth;
-        }
+        if (!refreshRecv_[k].empty()) sys_.refreshGhosts(domains_[k].ghost, refreshRecv_[k]);
     }
-    sys_.refreshGhosts(refreshIndex_, refreshState_);
     using seconds = std::chrono::duration<double>;
     clock_.addRefresh
     (

@@ -81,9 +81,7 @@ private:
     scalar motion_ = 0;                 // motion budget over one CFD step [m]
     scalar width_ = 0;                  // ghost layer width [m]
     std::vector<thermalDEM::Vec3> xExchanged_;  // owned centres at the last exchange
-    std::vector<List<scalar>> refreshSend_, refreshRecv_;    // buffers of refresh()
-    std::vector<std::size_t> refreshIndex_;
-    std::vector<thermalDEM::System::GhostState> refreshState_;
+    std::vector<std::vector<thermalDEM::System::GhostState>> refreshSend_, refreshRecv_;
 
     void addNeighbours();
     void updateWidth(scalar dt);

@@ -69,26 +69,6 @@ thermalDEM::ParticleInit getGhost(unpacker& in)
 }
 
 
-void putMotion(double* buf, const thermalDEM::Particles& P, std::size_t i)
-{
-    buf[0] = P.x[i].x; buf[1] = P.x[i].y; buf[2] = P.x[i].z;
-    buf[3] = P.v[i].x; buf[4] = P.v[i].y; buf[5] = P.v[i].z;
-    buf[6] = P.omega[i].x; buf[7] = P.omega[i].y; buf[8] = P.omega[i].z;
-    buf[9] = P.T[i];
-}
-
-
-thermalDEM::System::GhostState getMotion(const double* buf)
-{
-    thermalDEM::System::GhostState s;
-    s.x = {buf[0], buf[1], buf[2]};
-    s.v = {buf[3], buf[4], buf[5]};
-    s.omega = {buf[6], buf[7], buf[8]};
-    s.T = buf[9];
-    return s;
-}
-
-
 void putPairs(packer& out, const std::vector<thermalDEM::HistoryRecord>& pairs)
 {
     out.put(double(pairs.size()));

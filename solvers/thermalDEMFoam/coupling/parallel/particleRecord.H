@@ -60,10 +60,8 @@ void putGhost(packer& out, const thermalDEM::ParticleInit& p);
 void putGhost(packer& out, const thermalDEM::Particles& P, std::size_t i);
 thermalDEM::ParticleInit getGhost(unpacker& in);
 
-// Motion of a ghost after a drift, motionWidth doubles at buf
+// Motion of a ghost after a drift on the wire: a System::GhostState, motionWidth doubles
 constexpr int motionWidth = 10;
-void putMotion(double* buf, const thermalDEM::Particles& P, std::size_t i);
-thermalDEM::System::GhostState getMotion(const double* buf);
 
 // Pair histories
 void putPairs(packer& out, const std::vector<thermalDEM::HistoryRecord>& pairs);
