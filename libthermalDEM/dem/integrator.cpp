@@ -123,10 +123,10 @@ bool sweep(Particles& p, const RelaxWeights& w, double dt, const Vec3& gravity,
         }
         for (std::size_t i = i0; i < i0 + nb; ++i) Q[i] = qe[i];
         if (!xb) continue;
-        for (std::size_t i = i0; i < i0 + nb; ++i)
+        for (std::size_t j = 0; j < nb; ++j)
         {
-            const double dx = p.x[i].x - xb[3 * i], dy = p.x[i].y - xb[3 * i + 1];
-            const double dz = p.x[i].z - xb[3 * i + 2];
+            const double* b = xb + 3 * (i0 + j);
+            const double dx = x[3 * j] - b[0], dy = x[3 * j + 1] - b[1], dz = x[3 * j + 2] - b[2];
             moved |= dx * dx + dy * dy + dz * dz > halfSkin2;
         }
     }

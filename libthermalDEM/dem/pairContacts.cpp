@@ -52,7 +52,7 @@ void PairContacts::compute(Particles& p, NeighbourList& nl, const PairTable& tab
 void PairContacts::collect(Particles& p, NeighbourList& nl, const PairTable& table,
                            ReleaseCheck& release, std::size_t e0, std::size_t e1)
 {
-    if (batch_.e.empty()) batch_.resize(Batch::chunk + Batch::slack);
+    if (batch_.e.empty()) batch_.resize(Batch::chunk);
     const double* x = &p.x.data()->x;
     const double* rad = p.radius.data();
     const std::uint32_t* __restrict own = nl.owner.data();
@@ -65,8 +65,9 @@ void PairContacts::collect(Particles& p, NeighbourList& nl, const PairTable& tab
     std::size_t nc = 0, nr = 0, e = e0;
 #ifdef THERMALDEM_AVX512_COMPACTION
     // (a, b) eight entries at a time: the touching test, then the touching entries and the
-    // ended contacts compressed in registers and stored whole (the lanes past the count are
-    // overwritten by the next store; the arrays have Batch::slack entries to spare)
+    // ended contacts compressed in registers and stored whole; the lanes past the count are
+    // overwritten by the next store and stay within the chunk (nc, nr <= e - e0 before each
+    // store). The gathers index with 3 i in 32 bits: below 715 million particles per rank.
     const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
     const __m512d zero = _mm512_setzero_pd();
     auto gather = [zero](__m256i index, const double* base)

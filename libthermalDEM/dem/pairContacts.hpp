@@ -31,7 +31,6 @@ private:
     struct Batch
     {
         static constexpr std::size_t chunk = 2048;     // list entries per batch
-        static constexpr std::size_t slack = 8;        // room for whole-vector stores
         std::size_t n = 0;
         std::vector<std::uint32_t> i, e, k;        // owner, list entry, partner
         std::vector<std::uint32_t> pairType;       // matA * nMat + matB (several materials)

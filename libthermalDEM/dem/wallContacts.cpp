@@ -171,7 +171,7 @@ void WallContacts::planeForces(Particles& p, const std::vector<PlaneWall>& plane
     std::uint8_t* __restrict act = planeAct_.data();
     const std::uint32_t* __restrict own = planeList_.owner.data();
     const std::uint32_t* __restrict wl = planeList_.wall.data();
-    const ContactState* __restrict st = planeList_.state.data();
+    const ContactState* st = planeList_.state.data();      // written in (c), not here
     const double* __restrict x = &p.x.data()->x;
     const double* __restrict rad = p.radius.data();
     const PlaneWall* W = planes.data();
@@ -183,7 +183,7 @@ void WallContacts::planeForces(Particles& p, const std::vector<PlaneWall>& plane
         const Vec3 xi{x[3 * i], x[3 * i + 1], x[3 * i + 2]};
         const double d = signedDistance(w, xi);
         dist[e] = d;
-        act[e] = (d < rad[i]) | (st[e].vn0 != 0);
+        act[e] = !(d >= rad[i]) | (st[e].vn0 != 0);    // a NaN distance acts, as before
     }
     // (b) those entries, in order (each particle's contacts in the order of its list)
     std::uint32_t* __restrict active = planeActive_.data();
