@@ -24,9 +24,8 @@ void rebuildList(WallList& L, const Particles& p, Candidates&& candidates)
     const std::size_t nOld = old.start.empty() ? 0 : old.start.size() - 1;
     bool sameOrder = nOld == n;
     for (std::size_t i = 0; i < n && sameOrder; ++i) sameOrder = old.ownerGid[i] == p.gid[i];
-    std::vector<std::int64_t> oldGids;
-    if (!sameOrder && old.wall.size()) oldGids = old.ownerGid;
-    const GidIndex oldOf(oldGids);
+    static const std::vector<std::int64_t> none;
+    const GidIndex oldOf(sameOrder || old.wall.empty() ? none : old.ownerGid);
     L.start.assign(n + 1, 0);
     L.ownerGid.assign(p.gid.begin(), p.gid.begin() + n);
     L.wall.reserve(old.wall.size() + n / 8);
