@@ -41,8 +41,12 @@ struct DEMSettings
     // Log sink for the stability report etc.; empty: std::clog.
     std::function<void(const std::string&)> log;
     // Domain decomposition: called by step() after the drift, before the neighbour check and
-    // the force pass, e.g. to refresh the ghosts' x, v, omega, T from their owners. Empty: none.
-    std::function<void()> afterDrift;
+    // the force pass, e.g. to refresh the ghosts' x, v, omega, T from their owners. Its
+    // argument: whether this rank's owned particles moved far enough for a list rebuild; it
+    // returns whether a neighbour rank rebuilds its lists at this step, and the lists are then
+    // rebuilt here too (rebuilds at the same step: a rank does not wait through the other's;
+    // a rebuild changes no force, so the results are the same). Empty: none.
+    std::function<bool(bool)> afterDrift;
 };
 
 } // namespace thermalDEM

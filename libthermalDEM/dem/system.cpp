@@ -170,7 +170,7 @@ void System::run(long n)
     bool moved = kickDrift(p_, dt, set_.gravity, nl_.buildPositions(p_), halfSkin2, relax_);
     for (long k = 0; k < n; ++k)
     {
-        if (set_.afterDrift) set_.afterDrift();
+        if (set_.afterDrift && set_.afterDrift(moved)) moved = true;   // a neighbour rebuilds
         collective_.apply(p_);
         const std::size_t nOwned = p_.nOwned;
         if (moved || nl_.needsRebuild(p_, nOwned)) rebuildLists();   // ghosts checked here

@@ -253,11 +253,12 @@ void Foam::thermalDEMCloud::buildSystem()
     const dictionary& d = dict_();
     thermalDEM::DEMSettings s = settings_.dem;
     s.log = [](const std::string& line) { Info<< "thermalDEM: " << line.c_str() << nl; };
-    // ghosts follow their owners every sub-step (nothing to do on one rank)
-    s.afterDrift = [this]()
+    // ghosts follow their owners every sub-step (nothing to do on one rank); the ranks
+    // rebuild their lists at the same sub-steps
+    s.afterDrift = [this](bool rebuildHere)
     {
         fault_.check(mesh_.time().value());
-        halo_->refresh();
+        return halo_->refresh(rebuildHere);
     };
 
     // An estimated impact speed (maxImpactSpeed 0) is the estimate of the run's start, kept

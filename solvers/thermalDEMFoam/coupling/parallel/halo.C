@@ -178,16 +178,17 @@ void Foam::halo::exchange()
 }
 
 
-void Foam::halo::refresh()
+bool Foam::halo::refresh(bool rebuildHere)
 {
-    if (domains_.empty()) return;
+    if (domains_.empty()) return false;
     const phaseClock::communicationTimer timer(clock_);
     const auto t0 = std::chrono::steady_clock::now();
     // After the drift of a sub-step: the ghosts' x, v (half-step), omega and T from their
     // owners, which have just drifted the same way; the force pass then sees equal states.
     // Point to point, non-blocking, with the sizes fixed at the last ghost exchange (no size
     // exchange: this runs every DEM sub-step). The states travel as the System's GhostState
-    // (10 doubles each), received where refreshGhosts() reads them.
+    // (10 doubles each), received where refreshGhosts() reads them. One more state ends each
+    // message: its T is 1 when the sender rebuilds its lists at this sub-step.
     using GhostState = thermalDEM::System::GhostState;
     static_assert(sizeof(GhostState) == motionWidth*sizeof(double), "10 doubles, no padding");
     const auto& P = sys_.view();
@@ -198,7 +199,8 @@ void Foam::halo::refresh()
     for (std::size_t k = 0; k < domains_.size(); ++k)
     {
         std::vector<GhostState>& buf = refreshRecv_[k];
-        buf.resize(domains_[k].ghost.size());
+        const std::size_t n = domains_[k].ghost.size();
+        buf.resize(n ? n + 1 : 0);
         if (buf.empty()) continue;
         UIPstream::read
         (
@@ -210,13 +212,16 @@ void Foam::halo::refresh()
     {
         const neighbourDomain& d = domains_[k];
         std::vector<GhostState>& buf = refreshSend_[k];
-        buf.resize(d.send.size());
+        const std::size_t n = d.send.size();
+        buf.resize(n ? n + 1 : 0);
         if (buf.empty()) continue;
-        for (std::size_t m = 0; m < d.send.size(); ++m)
+        for (std::size_t m = 0; m < n; ++m)
         {
             const std::size_t i = d.send[m];
             buf[m] = {P.x[i], P.v[i], P.omega[i], P.T[i]};
         }
+        buf[n] = GhostState{};
+        buf[n].T = rebuildHere ? 1 : 0;
         UOPstream::write
         (
             UPstream::commsTypes::nonBlocking, d.proc,
@@ -226,9 +231,14 @@ void Foam::halo::refresh()
     const auto tWait = std::chrono::steady_clock::now();
     UPstream::waitRequests(start);
     const auto tReceived = std::chrono::steady_clock::now();
+    bool rebuildThere = false;
     for (std::size_t k = 0; k < domains_.size(); ++k)
     {
-        if (!refreshRecv_[k].empty()) sys_.refreshGhosts(domains_[k].ghost, refreshRecv_[k]);
+        std::vector<GhostState>& buf = refreshRecv_[k];
+        if (buf.empty()) continue;
+        rebuildThere = rebuildThere || buf.back().T != 0;
+        buf.pop_back();                 // (the capacity stays for the next sub-step)
+        sys_.refreshGhosts(domains_[k].ghost, buf);
     }
     using seconds = std::chrono::duration<double>;
     clock_.addRefresh
@@ -236,6 +246,7 @@ void Foam::halo::refresh()
         seconds(std::chrono::steady_clock::now() - t0).count(),
         seconds(tReceived - tWait).count()
     );
+    return rebuildThere;
 }
 
 

@@ -104,8 +104,10 @@ public:
     //- Send the owned particles near each neighbour as ghosts, replace the ghosts here
     void exchange();
 
-    //- The ghosts' x, v, omega, T from their owners (after every DEM drift)
-    void refresh();
+    //- The ghosts' x, v, omega, T from their owners (after every DEM drift), and with them
+    //  whether the owners rebuild their lists at this sub-step: returns whether one does
+    //  (rebuildHere: whether this rank does)
+    bool refresh(bool rebuildHere);
 
     //- At a restart: pairs listed on a ghost get their history from its owner
     void syncRestartHistory();
