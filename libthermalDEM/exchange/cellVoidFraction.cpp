@@ -152,7 +152,8 @@ std::vector<double> cellVoidFraction(const ParticleCellMap& map, const SphereSet
     std::vector<double> eps = cellSolidVolume(map, p, cellVolumes.size());
     for (std::size_t c = 0; c < eps.size(); ++c)
     {
-        requirePositive("cellVoidFraction", "volume of cell " + str(c), cellVolumes[c]);
+        if (!(cellVolumes[c] > 0) || !std::isfinite(cellVolumes[c]))   // (the message only then)
+            requirePositive("cellVoidFraction", "volume of cell " + str(c), cellVolumes[c]);
         eps[c] = std::min(std::max(1.0 - eps[c] / cellVolumes[c], 0.0), 1.0);
     }
     return eps;
