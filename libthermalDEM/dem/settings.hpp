@@ -43,9 +43,10 @@ struct DEMSettings
     // Domain decomposition: called by step() after the drift, before the neighbour check and
     // the force pass, e.g. to refresh the ghosts' x, v, omega, T from their owners. Its
     // argument: whether this rank's owned particles moved far enough for a list rebuild; it
-    // returns whether a neighbour rank rebuilds its lists at this step, and the lists are then
-    // rebuilt here too (rebuilds at the same step: a rank does not wait through the other's;
-    // a rebuild changes no force, so the results are the same). Empty: none.
+    // returns whether a neighbour rank said so of its own at this step, and the lists are then
+    // rebuilt here too (on 2 ranks both rebuild at the same steps, and neither waits through
+    // the other's rebuild; a rebuild changes no force, so the results are the same).
+    // Empty: none.
     std::function<bool(bool)> afterDrift;
 };
 

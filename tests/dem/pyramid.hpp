@@ -4,10 +4,13 @@
 
 #include "impact.hpp"
 
+#include <functional>
+
 namespace thermalDEM::test {
 
-// glass with rolling friction, gravity, no particles and no walls yet
-inline System glassSystem()
+// glass with rolling friction, gravity, no particles and no walls yet; afterDrift: the
+// settings' hook (none by default)
+inline System glassSystem(std::function<bool(bool)> afterDrift = {})
 {
     MaterialTable mats;
     Material m = material("glass", 1e7, 0.3, 2500, 0.3, 0.5);
@@ -15,6 +18,7 @@ inline System glassSystem()
     mats.add(m);
     DEMSettings s = quietSettings(2e-6);
     s.gravity = {0, 0, -9.81};
+    s.afterDrift = std::move(afterDrift);
     return System(mats, s);
 }
 
@@ -27,9 +31,9 @@ inline void addFloor(System& sys)
 
 // b sits in the groove between a and c, which rest on the floor; the three start moving so
 // that the tangential springs are loaded. Initialised.
-inline System pyramid()
+inline System pyramid(std::function<bool(bool)> afterDrift = {})
 {
-    System sys = glassSystem();
+    System sys = glassSystem(std::move(afterDrift));
     ParticleInit a, b, c;
     a.radius = b.radius = c.radius = 1e-3;
     a.x = {-1.0005e-3, 0, 0.9995e-3};

@@ -224,3 +224,35 @@ TEST(SystemApi, restoreLastForcesOfTheOwnedParticles)
     EXPECT_EQ(sys.view().Q[0], 0.1);
     EXPECT_THROW(sys.restoreLastForces(f, t, {0.1}), InputError);
 }
+
+// A decomposed caller's afterDrift hook may ask for a list rebuild at any step (a neighbour
+// rank rebuilds): the lists then hold other non-touching pairs, but every force is the same,
+// so the particles move bit for bit as without the hook. Here it asks at every step.
+TEST(SystemApi, rebuildAskedByAfterDriftChangesNothing)
+{
+    long asked = 0;
+    System ref = pyramid();
+    System every = pyramid([&asked](bool) { ++asked; return true; });
+    const long buildsAtStart = every.neighbours().builds;
+    const long n = 6000;          // the pyramid closes its two contacts within ~1000 steps
+    ref.run(n);
+    every.run(n);
+    EXPECT_EQ(asked, n);
+    EXPECT_EQ(every.neighbours().builds - buildsAtStart, n);     // one rebuild per step
+    EXPECT_LT(ref.neighbours().builds - buildsAtStart, n / 10);  // the skin's own, far fewer
+    EXPECT_EQ(every.neighbours().touching(), ref.neighbours().touching());
+    for (std::int64_t g = 0; g < 3; ++g)
+    {
+        const long i = ref.indexOf(g), k = every.indexOf(g);
+        ASSERT_GE(k, 0) << "gid " << g;
+        const Particles& P = ref.view();
+        const Particles& Q = every.view();
+        for (int c = 0; c < 3; ++c)
+        {
+            EXPECT_EQ(P.x[i][c], Q.x[k][c]) << "gid " << g << " x[" << c << "]";
+            EXPECT_EQ(P.v[i][c], Q.v[k][c]) << "gid " << g << " v[" << c << "]";
+            EXPECT_EQ(P.omega[i][c], Q.omega[k][c]) << "gid " << g << " omega[" << c << "]";
+        }
+        EXPECT_EQ(P.T[i], Q.T[k]) << "gid " << g;
+    }
+}

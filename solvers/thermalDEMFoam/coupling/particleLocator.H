@@ -32,6 +32,8 @@ class particleLocator
     // face + 1 when the cell owns it and -(face + 1) when it is the neighbour; the
     // neighbour across each (-1 on the boundary). The same tests in the same order as
     // meshSearch::findCellWalk with FACE_PLANES, so the same cells are found.
+    // (references to the mesh's geometry: valid while the mesh neither moves nor clears it,
+    // as in this solver)
     const vectorField& Cf_;         // face centres
     const vectorField& Sf_;         // face area vectors, out of the owner
     const vectorField& C_;          // cell centres

@@ -188,7 +188,8 @@ bool Foam::halo::refresh(bool rebuildHere)
     // Point to point, non-blocking, with the sizes fixed at the last ghost exchange (no size
     // exchange: this runs every DEM sub-step). The states travel as the System's GhostState
     // (10 doubles each), received where refreshGhosts() reads them. One more state ends each
-    // message: its T is 1 when the sender rebuilds its lists at this sub-step.
+    // message: its T is 1 when the sender's own particles moved far enough for a list
+    // rebuild at this sub-step (a neighbour's rebuild is not passed on to a third rank).
     using GhostState = thermalDEM::System::GhostState;
     static_assert(sizeof(GhostState) == motionWidth*sizeof(double), "10 doubles, no padding");
     const auto& P = sys_.view();

@@ -105,8 +105,8 @@ public:
     void exchange();
 
     //- The ghosts' x, v, omega, T from their owners (after every DEM drift), and with them
-    //  whether the owners rebuild their lists at this sub-step: returns whether one does
-    //  (rebuildHere: whether this rank does)
+    //  whether the owners' particles moved far enough for a list rebuild at this sub-step:
+    //  returns whether one's did (rebuildHere: whether this rank's did)
     bool refresh(bool rebuildHere);
 
     //- At a restart: pairs listed on a ghost get their history from its owner
