@@ -41,7 +41,13 @@ Allrun on the full run). Exit status 1 if a check fails. Every bound and its rea
               particle touches, hold them there (measured: exactly d/2); without them a
               layer squeezed in its plane buckles out of it and this check fails first.
   particles T mean particle temperature non-decreasing while heating within TP_DROP_TOL =
-              0.01 K, and every particle between 25 C and 100 C. Not exactly: once the
+              0.01 K, and every particle between 25 C and 100 C within TP_BOUND_TOL = 1e-3 K.
+              The particles relax towards the water around them and cannot leave its range,
+              but the water's conservative energy equation is bounded only to its continuity
+              error: 1e-5 to 3e-5 K below 25 C in the cooling of a 30 s run (22 Dec, E 1e7,
+              DEM step 8.6e-6 s), and particles 1e-5 K below it (1.3e-5 K in bed.dat's
+              Tp_min). The bound is 33 x the water's largest undershoot.
+              The mean particle temperature is not monotonic exactly either: once the
               particles are within 0.5 K of the inlet the expanding bed meets pockets of water
               cooler than itself (largest fall 0.0030 K, at ~5.7 s of the 30 s run of 12 Dec);
               with 25 C water let in by backflow at the outlet (the earlier inletOutlet outlet
@@ -64,6 +70,7 @@ OUTLET_TOL = 15.0       # [K] at the outlet, see above
 BOUND_TOL = 0.05        # [K]
 RISE_MIN = 0.5          # of T_IN - T_0
 TP_DROP_TOL = 0.01      # [K], see above
+TP_BOUND_TOL = 1e-3     # [K], see above
 
 failed = []
 
@@ -171,8 +178,9 @@ def main():
              bed['time'][heat[-1]]))
     check(largest_drop(Tm) <= TP_DROP_TOL, 'mean particle T non-decreasing while heating within '
           '%g K (largest fall %.3g K)' % (TP_DROP_TOL, largest_drop(Tm)))
-    check(min(Tp) >= T_0 - 1e-9 and max(Tp) <= T_IN + 1e-9,
-          'particle temperatures within [%.2f, %.2f] K' % (T_0, T_IN))
+    check(min(Tp) >= T_0 - TP_BOUND_TOL and max(Tp) <= T_IN + TP_BOUND_TOL,
+          'particle temperatures within [%.2f, %.2f] K +- %g K (lowest %.6f, highest %.6f)'
+          % (T_0, T_IN, TP_BOUND_TOL, min(Tp), max(Tp)))
 
     if failed:
         print('check.py: %d check(s) FAILED' % len(failed))

@@ -1,7 +1,13 @@
 #!/usr/bin/python3
 """The speed-accuracy chart from the results of sweep.py.
 
-    chart.py [--work DIR] [--out DIR]
+    chart.py [--work DIR] [--out DIR] [--import DIR ...]
+
+--import DIR takes the variants of a committed chart (DIR/speedAccuracy.csv, DIR/curves.csv:
+outlet and mean particle theta on the 0.01 s grid, 4 digits) as if run again, their names
+prefixed "DIR:" (the reference keeps its name, and the earlier flagship is in the group
+"earlier flagship"); the reference is DIR's when the work folder has none. Their bedExit and
+monitor errors are not in the files.
 
 Errors of a variant against the reference, on a common time grid (every 0.01 s from 0.01 s
 to the sweep's end; the curves are interpolated linearly), as RMS differences of the normalised
@@ -12,12 +18,15 @@ temperature theta = (T - T0)/(Tin - T0) (seed eq. 16; T0 = 25 C, Tin = 100 C, so
     err_t50      |t50 - t50_ref|, t50 the first time the outlet theta reaches 0.5 (linear
                  interpolation of the written curve) [s]: a second, less noisy measure
     err_Tp       mean particle temperature (bed.dat, Tp_mean)
+    err_t50_cooling  for a sweep past the flagship's switch to cold water at 15 s: |t50c -
+                 t50c_ref|, t50c the first time after 15 s that the outlet theta falls to 0.5,
+                 from 15 s [s] (in the CSV only)
     err_bedExit, err_monitor  fluid T on the planes y = 0.1215 m / the flagship's monitor plane
                  y = 0.2015 m (in the CSV only, where the run wrote them)
 Cost: cpu, the solver's ExecutionTime [s] (CPU time of the process; clock = ClockTime, the
 wall time, is in the CSV too).
-Noise floor: the same measures between flagship_N201 (the flagship with a 0.5 % shorter DEM
-step) and the flagship.
+Noise floor: the same measures between the flagship and its twin of group noise (a DEM step
+0.2-0.5 % shorter) of the same sweep: those of the work folder, else of an import.
 Writes <out>/speedAccuracy.csv (the errors), curves.csv (the curves on the grid), then
 plots.py draws speedAccuracy.png and curves.png from those two files alone.
 """
@@ -72,6 +81,20 @@ def t50(c, level=0.5):
     return float(c[i - 1, 0] + (level - th[i - 1]) * (c[i, 0] - c[i - 1, 0]) / (th[i] - th[i - 1]))
 
 
+def t50cooling(c, switch=15.0, level=0.5):
+    """First time after the switch to cold water (the flagship's 15 s) that the outlet theta
+    falls to level, measured from the switch (linear interpolation), None if never."""
+    if c is None or len(c) < 2 or c[-1, 0] <= switch:
+        return None
+    th = (c[:, 1] - T0) / (TIN - T0)
+    k = np.nonzero((c[:, 0] > switch) & (th <= level))[0]
+    if len(k) == 0 or k[0] == 0:
+        return None
+    i = k[0]
+    t = c[i - 1, 0] + (level - th[i - 1]) * (c[i, 0] - c[i - 1, 0]) / (th[i] - th[i - 1])
+    return float(t - switch)
+
+
 def pareto(points, ctol=1.05, etol=1.05):
     """Indices of the points (cost, err) no other point beats: at least as good in both (within
     the factors ctol, etol) and better than that in one. CPU times within 5 % are not told
@@ -85,14 +108,67 @@ def pareto(points, ctol=1.05, etol=1.05):
     return sorted(idx, key=lambda i: points[i][0])
 
 
+def thetas(m, grid):
+    """theta of each curve of a variant on the grid (None where it has none): from its
+    results folder, or (imported) from the committed curves."""
+    if "imported" in m:
+        return {k: m["imported"].get(k) for k in ["Tp", "bedExit", "monitor", "outlet"]}
+    c = curves(m["dir"])
+    return {k: theta(c[k], grid) for k in ["Tp", "bedExit", "monitor", "outlet"]}
+
+
+def t50of(m):
+    return m["t50"] if "imported" in m else t50(curves(m["dir"])["outlet"])
+
+
+def num(x):
+    try:
+        return float(x)
+    except (TypeError, ValueError):
+        return None
+
+
+def imported(folder, keepReference=True):
+    """The finished variants of a committed chart folder, as metas with their curves (its
+    reference only if keepReference: a chart has one reference)."""
+    tag = os.path.basename(os.path.normpath(folder))
+    rows = list(csv.DictReader(open(os.path.join(folder, "speedAccuracy.csv"))))
+    cr = list(csv.DictReader(open(os.path.join(folder, "curves.csv"))))
+    grid = np.array([float(r["t"]) for r in cr])
+    out = []
+    for r in rows:
+        if r["name"] == "noiseFloor" or r["ok"] != "True":
+            continue
+        if r["name"] == "reference" and not keepReference:
+            continue
+        th = {}
+        for k in ("outlet", "Tp"):
+            col = "%s:%s" % (r["name"], k)
+            if cr and col in cr[0]:
+                th[k] = np.array([float(x[col]) for x in cr])
+        mesh = tuple(int(v) for v in r["mesh"].split("x"))
+        ref = r["name"] == "reference"     # the chart's reference keeps its name
+        group = "earlier flagship" if r["group"] == "flagship" else r["group"]
+        out.append(dict(name=r["name"] if ref else "%s:%s" % (tag, r["name"]), group=group,
+                        E=num(r["E"]),
+                        corr=r["conductionCorrection"], cvf=r["cellVoidFraction"],
+                        dt=num(r["deltaT"]), demDeltaT=num(r["demDeltaT"]), N=num(r["N"]),
+                        advisor=dict(mechLimit=num(r["advisorLimit"])), mesh=mesh,
+                        end=num(r["end"]), ok=True, cpu=num(r["cpu"]), clock=num(r["clock"]),
+                        phaseTotal=num(r["phaseTotal"]), phases=dict(
+                            DEM=(num(r["DEMshare"]) or 0) * (num(r["phaseTotal"]) or 0)),
+                        t50=num(r["t50"]), imported=th, grid=grid, dir=folder))
+    return out
+
+
 def write_curves(path, grid, ref, metas):
     """theta of the outlet T and of the mean particle T of every finished run on the grid,
     a column each (<name>:outlet, <name>:Tp), the reference first."""
     cols = {}
-    for m in [ref] + [m for m in metas if m["ok"] and m["name"] != "reference"]:
-        c = curves(m["dir"])
+    for m in [ref] + [m for m in metas if m["ok"] and m is not ref]:
+        c = thetas(m, grid)
         for k in ("outlet", "Tp"):
-            th = theta(c[k], grid)
+            th = c[k]
             if th is not None:
                 cols["%s:%s" % (m["name"], k)] = th
     with open(path, "w", newline="") as f:
@@ -106,6 +182,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--work", default=os.path.join(HERE, "run"))
     ap.add_argument("--out", default=HERE)
+    ap.add_argument("--import", dest="imports", action="append", default=[])
     a = ap.parse_args()
     resd = os.path.join(a.work, "results")
     metas = []
@@ -116,13 +193,25 @@ def main():
         meta["dir"] = os.path.dirname(m)
         metas.append(meta)
     ref = next((m for m in metas if m["name"] == "reference" and m["ok"]), None)
+    for folder in a.imports:
+        got = imported(folder, keepReference=ref is None)
+        metas += got
+        if ref is None:
+            ref = next((m for m in got if m["name"] == "reference"), None)
     if ref is None:
         raise SystemExit("chart.py: no finished reference in " + resd)
     end = ref["end"]
     grid = np.arange(0.01, end + 1e-9, 0.01)
-    rc = curves(ref["dir"])
-    rth = {k: theta(rc[k], grid) for k in ["Tp", "bedExit", "monitor", "outlet"]}
-    rt50 = t50(rc["outlet"])
+    offGrid = [m for m in metas if "imported" in m and (len(m["grid"]) != len(grid)
+                                                        or np.abs(m["grid"] - grid).max() > 1e-9)]
+    for m in offGrid:
+        print("chart.py: %s left out: its curves end at %g s, the reference's at %g s"
+              % (m["name"], m["grid"][-1], end))
+    metas = [m for m in metas if not any(m is o for o in offGrid)]
+    rth = thetas(ref, grid)
+    rt50 = t50of(ref)
+    coolOf = lambda m: None if "imported" in m else t50cooling(curves(m["dir"])["outlet"])
+    rt50c = coolOf(ref)
     rows = []
     for m in metas:
         row = dict(name=m["name"], group=m["group"], E=m["E"], softening=6.9e10 / m["E"],
@@ -132,6 +221,8 @@ def main():
                    end=m["end"], ok=m["ok"], cpu=m["cpu"], clock=m["clock"],
                    phaseTotal=m["phaseTotal"], DEMshare=(m["phases"].get("DEM", 0) /
                                                          m["phaseTotal"]) if m["phaseTotal"] else None)
+        if m is ref:
+            row["group"] = "reference"
         if not m["ok"]:
             bed = load(os.path.join(m["dir"], "bed.dat"))
             msg = [l.strip() for l in m.get("error", "").splitlines() if l.strip()
@@ -140,42 +231,57 @@ def main():
             row["note"] = "stopped at t = %s s: %s" % (bed[-1, 0] if bed is not None else 0,
                                                       msg[0] if msg else "?")
         if m["ok"] and m["end"] == end:
-            c = curves(m["dir"])
+            c = thetas(m, grid)
             for k in ["Tp", "bedExit", "monitor", "outlet"]:
-                th = theta(c[k], grid)
+                th = c[k]
                 row["err_" + k] = (float(np.sqrt(np.mean((th - rth[k]) ** 2)))
                                    if th is not None and rth[k] is not None else None)
-            row["t50"] = t50(c["outlet"])
+            row["t50"] = t50of(m)
             row["err_t50"] = (abs(row["t50"] - rt50) if row["t50"] is not None
                               and rt50 is not None else None)
-            row["theta_Tp_end"] = float(theta(c["Tp"], grid)[-1])
-            row["theta_outlet_end"] = float(theta(c["outlet"], grid)[-1])
+            row["t50_cooling"] = coolOf(m)
+            row["err_t50_cooling"] = (abs(row["t50_cooling"] - rt50c) if row["t50_cooling"]
+                                      is not None and rt50c is not None else None)
+            row["theta_Tp_end"] = float(c["Tp"][-1])
+            row["theta_outlet_end"] = float(c["outlet"][-1])
         rows.append(row)
-    order = {n: i for i, n in enumerate(["reference", "flagship"])}
-    rows.sort(key=lambda r: (order.get(r["name"], 2), r["group"], r["cpu"] or 0))
+    order = {"reference": 0, "flagship": 1}
+    rows.sort(key=lambda r: (order.get(r["group"], 2), ":" in r["name"], r["group"],
+                             r["cpu"] or 0))
     keys = ["name", "group", "softening", "E", "conductionCorrection", "cellVoidFraction",
             "deltaT", "demDeltaT", "N", "advisorLimit", "mesh", "end", "ok", "cpu", "clock",
             "phaseTotal", "DEMshare", "err_outlet", "t50", "err_t50", "err_Tp", "err_bedExit",
-            "err_monitor", "theta_outlet_end", "theta_Tp_end", "pareto_outlet", "pareto_t50",
+            "err_monitor", "t50_cooling", "err_t50_cooling", "theta_outlet_end",
+            "theta_Tp_end", "pareto_outlet", "pareto_t50",
             "pareto_Tp", "note"]
     var = [r for r in rows if r["group"] not in ("reference", "noise")
            and r.get("err_outlet") is not None]
-    # the noise floor: the distance between the flagship and its twin with a 0.5 % shorter DEM
-    # step (flagship_N201), two equally good runs that part because the bed is chaotic
+    # the noise floor: the distance between the flagship and its twin with a slightly shorter
+    # DEM step (group noise), two equally good runs that part because the bed is chaotic;
+    # those of the work folder, else those of the first import
     noise = None
-    mf = next((m for m in metas if m["name"] == "flagship" and m["ok"]), None)
-    mn = next((m for m in metas if m["group"] == "noise" and m["ok"]), None)
+    mf = mn = None
+    sweeps = [[m for m in metas if "imported" not in m]]
+    sweeps += [[m for m in metas if "imported" in m and m["dir"] == f] for f in a.imports]
+    for ms in sweeps:           # the pair of the work folder, else of the first import with one
+        mf = next((m for m in ms if m["name"].split(":")[-1] == "flagship" and m["ok"]), None)
+        mn = next((m for m in ms if m["group"] == "noise" and m["ok"]), None)
+        if mf and mn:
+            break
     if mf and mn:
-        cf, cn = curves(mf["dir"]), curves(mn["dir"])
-        noise = dict(name="%s vs flagship" % mn["name"])
+        cf, cn = thetas(mf, grid), thetas(mn, grid)
+        noise = dict(name="%s vs %s" % (mn["name"], mf["name"]))
         for k in ["Tp", "bedExit", "monitor", "outlet"]:
-            a_, b_ = theta(cn[k], grid), theta(cf[k], grid)
+            a_, b_ = cn[k], cf[k]
             noise["err_" + k] = (float(np.sqrt(np.mean((a_ - b_) ** 2)))
                                  if a_ is not None and b_ is not None else None)
-        tn, tf = t50(cn["outlet"]), t50(cf["outlet"])
+        tn, tf = t50of(mn), t50of(mf)
         noise["err_t50"] = abs(tn - tf) if tn is not None and tf is not None else None
+        tn, tf = coolOf(mn), coolOf(mf)
+        noise["err_t50_cooling"] = abs(tn - tf) if tn is not None and tf is not None else None
         rows.append(dict(name="noiseFloor", group="noise", ok=True, cpu=None, clock=None,
-                         note="RMS difference flagship_N201 - flagship (not vs the reference)",
+                         note="RMS difference %s - %s (not vs the reference)"
+                         % (mn["name"], mf["name"]),
                          **{k: v for k, v in noise.items() if k.startswith("err")}))
     for key in ["err_outlet", "err_t50", "err_Tp"]:
         vk = [r for r in var if r.get(key) is not None]
@@ -187,8 +293,9 @@ def main():
         w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
         w.writeheader()
         for r in rows:
-            w.writerow({k: ("%.4g" % r[k] if isinstance(r.get(k), float) else r.get(k, ""))
-                        for k in keys})
+            # times to the ms: 6 digits
+            w.writerow({k: (("%.6g" if k.startswith(("t50", "err_t50")) else "%.4g") % r[k]
+                            if isinstance(r.get(k), float) else r.get(k, "")) for k in keys})
 
     write_curves(os.path.join(a.out, "curves.csv"), grid, ref, metas)
     plots.plot(a.out)

@@ -26,6 +26,11 @@ from plotLabels import place_labels     # noqa: E402
 # group (sweep.py) -> legend entry, marker, colour
 GROUPS = {
     "flagship": ("the flagship's settings", "*", "k"),
+    "earlier flagship": ("the flagship's earlier settings", "*", "0.55"),
+    "CFD step (E 1e7)": ("CFD step (E 1e7, DEM step at the advisor's limit)", "D", "tab:red"),
+    "E 1e7 demDeltaT auto": ("E 1e7 demDeltaT auto", "s", "tab:cyan"),
+    "E 3e7 at the advisor's limit": ("E 3e7 at the advisor's limit", "^",
+                                               "tab:green"),
     "E/none": ("softer E, conductionCorrection none", "o", "tab:red"),
     "E/ZhouYuZulli": ("softer E, conductionCorrection ZhouYuZulli", "s", "tab:blue"),
     "E/Morris": ("softer E, conductionCorrection Morris", "^", "tab:green"),
@@ -127,8 +132,9 @@ def chart(rows, out):
             handles.setdefault("Pareto front (no variant is both cheaper and closer)", h)
         if noise and number(noise.get(key)) is not None:
             h = ax.axhline(number(noise[key]), color="0.45", lw=1, ls="-.")
-            handles.setdefault("noise floor: flagship_N201 against the flagship "
-                               "(differences below it mean nothing)", h)
+            pair = noise.get("note", "").replace("RMS difference ", "").split(" (")[0]
+            pair = pair.replace(" - ", " against ") if pair else "flagship_N201 against flagship"
+            handles.setdefault("noise floor: %s (differences below it mean nothing)" % pair, h)
         h = ax.axvline(number(ref["cpu"]), color="0.6", lw=0.8, ls=":")
         handles.setdefault("CPU time of the reference (%.0f s)" % number(ref["cpu"]), h)
         ax.set_xscale("log")

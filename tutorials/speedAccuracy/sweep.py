@@ -87,12 +87,49 @@ def couplingVariants():
             V("dt8e-3_auto", "CFD step", dt=8e-3, demDeltaT=A)]
 
 
+def stepsVariants():
+    """--set steps: the flagship's settings since the 30 s fit in 5 minutes on 2 ranks (E 1e7,
+    CFD step 4e-3 s, 465 DEM steps of 8.60e-6 s: the largest the advisor accepts) and their
+    neighbours, over 10 s of heating as --set coupling, whose reference (E 3e7, CFD step
+    5e-4 s, demDeltaT auto) chart.py --import coupling takes. The noise floor is the pair
+    flagship / flagship_N466 (DEM step 0.2 % shorter). In the order they run."""
+    E, dt = 1e7, 4e-3
+    return [V("flagship", "flagship", E=E, dt=dt, demDeltaT=dt / 465),
+            V("flagship_N466", "noise", E=E, dt=dt, demDeltaT=dt / 466),
+            V("E6900x_dt2e-3_N233", "CFD step (E 1e7)", E=E, dt=2e-3, demDeltaT=2e-3 / 233),
+            V("E6900x_dt4e-3_auto", "E 1e7 demDeltaT auto", E=E, dt=dt, demDeltaT="auto"),
+            V("E2300x_dt4e-3_N722", "E 3e7 at the advisor's limit", dt=dt,
+              demDeltaT=dt / 722),
+            V("E6900x_dt8e-3_N930", "CFD step (E 1e7)", E=E, dt=8e-3, demDeltaT=8e-3 / 930),
+            V("centre_mesh9x125_alphaMin0.2", "void fraction", E=E, dt=dt, cvf="centre",
+              mesh=(9, 125), alphaMin=0.2, demDeltaT=dt / 465)]
+
+
+def wholeVariants():
+    """--set whole: the flagship's whole 30 s (heating and cooling), serial, two at a time:
+    the coupling sweep's reference (E 3e7, CFD step 5e-4 s, demDeltaT auto), the flagship's
+    settings and their noise twin, and the CFD steps above them (the largest stable one is
+    searched). In the order they run: the reference first, as it takes longest."""
+    E, dt = 1e7, 4e-3
+    return [V("reference", "reference", dt=5e-4, demDeltaT="auto"),
+            V("flagship", "flagship", E=E, dt=dt, demDeltaT=dt / 465),
+            V("flagship_N466", "noise", E=E, dt=dt, demDeltaT=dt / 466),
+            V("E6900x_dt8e-3_N930", "CFD step (E 1e7)", E=E, dt=8e-3, demDeltaT=8e-3 / 930),
+            V("E6900x_dt16e-3_N1860", "CFD step (E 1e7)", E=E, dt=16e-3,
+              demDeltaT=16e-3 / 1860),
+            V("E2300x_dt4e-3_N722", "E 3e7 at the advisor's limit", dt=dt, demDeltaT=dt / 722)]
+
+
 def variants(which):
     """In the order they run (most telling first, so a sweep cut short still has a chart)."""
     if which == "outlet":
         return outletVariants()
     if which == "coupling":
         return couplingVariants()
+    if which == "steps":
+        return stepsVariants()
+    if which == "whole":
+        return wholeVariants()
     v = []
     # reference: the stiffest modulus affordable (10x softer than aluminium's 69 GPa, 230x
     # stiffer than the flagship's), half the flagship's CFD step, the DEM step at the advisor's
@@ -199,9 +236,11 @@ def makeCase(work, case, v, end, demDeltaT):
     p = os.path.join(case, tdp)
     txt = open(p).read()
     value = demDeltaT if demDeltaT == "auto" else "%.15g" % demDeltaT
-    txt, k = re.subn(r"^demDeltaT\s+[^;]*;", "demDeltaT       %s;" % value, txt, flags=re.M)
+    # (the flagship gives demSubSteps; a variant sets demDeltaT instead)
+    txt, k = re.subn(r"^(demDeltaT|demSubSteps)\s+[^;]*;", "demDeltaT       %s;" % value, txt,
+                     flags=re.M)
     if k != 1:
-        raise RuntimeError("demDeltaT not found in " + p)
+        raise RuntimeError("neither demDeltaT nor demSubSteps in " + p)
     open(p, "w").write(txt)
     cd = "system/controlDict"
     setEntry(case, cd, "deltaT", "%.12g" % v["dt"])
@@ -209,6 +248,8 @@ def makeCase(work, case, v, end, demDeltaT):
     setEntry(case, cd, "writeInterval", "%.12g" % end)    # fields only at the end
     # the curves: every CFD step (interpolated onto a common time grid by chart.py)
     setEntry(case, cd, "functions/outletT/writeInterval", "1")
+    # the bed statistics (the mean particle T) every CFD step too
+    setEntry(case, cd, "functions/thermalDEM/writeInterval", "1")
     # (the flagship's monitor planes monitorLow/monitorHigh, if any, inherit it: $outletT)
     if "monitorT" in open(os.path.join(case, cd)).read():
         setEntry(case, cd, "functions/monitorT/writeInterval", "1")
@@ -338,7 +379,7 @@ def main():
     ap.add_argument("--work", default=os.path.join(HERE, "run"))
     ap.add_argument("--end", type=float, default=1.0)
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--set", default="full", choices=["reduced", "full", "outlet", "coupling"])
+    ap.add_argument("--set", default="full", choices=["reduced", "full", "outlet", "coupling", "steps", "whole"])
     ap.add_argument("--only", default="")
     ap.add_argument("--list", action="store_true")
     ap.add_argument("--binary", "--solver", dest="solver",
