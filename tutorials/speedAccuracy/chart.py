@@ -288,6 +288,7 @@ def main():
         front = [vk[i]["name"] for i in pareto([(r["cpu"], max(r[key], 1e-5)) for r in vk])]
         for r in rows:
             r["pareto_" + key[4:]] = "yes" if r["name"] in front else ""
+    os.makedirs(a.out, exist_ok=True)
     csvPath = os.path.join(a.out, "speedAccuracy.csv")
     with open(csvPath, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")

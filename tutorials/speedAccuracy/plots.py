@@ -149,10 +149,12 @@ def chart(rows, out):
                           clusters([(c, e, n) for c, e, n, _ in pts])])
     fig.legend(list(handles.values()), list(handles.keys()), loc="lower center", ncol=3,
                fontsize=9, frameon=False, bbox_to_anchor=(0.5, 0.03))
-    fig.suptitle("Speed against accuracy: the shortened flagship, %g s of heating; reference "
+    span = ("the flagship's %g s (heating, cold water from 15 s)" % end if end > 15
+            else "the shortened flagship, %g s of heating" % end)
+    fig.suptitle("Speed against accuracy: %s; reference "
                  "E %g Pa, %s, CFD step %g s, %s DEM steps per CFD step\n"
                  "theta = (T - T0)/(Tin - T0): an error of 0.01 is 0.75 K"
-                 % (end, number(ref["E"]), ref["conductionCorrection"], number(ref["deltaT"]),
+                 % (span, number(ref["E"]), ref["conductionCorrection"], number(ref["deltaT"]),
                     ref["N"]), fontsize=11)
     failed = ["%s: %s" % (r["name"], r["note"]) for r in rows if r["ok"] == "False"]
     if failed:
