@@ -47,9 +47,6 @@ void rebuildList(WallList& L, const Particles& p, Candidates&& candidates)
         });
         L.start[i + 1] = std::uint32_t(L.wall.size());
     }
-    L.owner.resize(L.wall.size());
-    for (std::size_t i = 0; i < n; ++i)
-        for (std::uint32_t e = L.start[i]; e < L.start[i + 1]; ++e) L.owner[e] = std::uint32_t(i);
 }
 
 // One particle-wall contact of particle i: normal n (wall -> particle), overlap delta.
@@ -104,6 +101,11 @@ void WallContacts::rebuild(const Particles& p, const std::vector<PlaneWall>& pla
         for (std::size_t w = 0; w < planes.size(); ++w)
             if (signedDistance(planes[w], p.x[i]) < p.radius[i] + skin) add(std::uint32_t(w), 0);
     });
+    // each plane entry's owner, for planeForces' pass over all entries (triangles go by owner)
+    WallList& P = planeList_;
+    P.owner.resize(P.wall.size());
+    for (std::size_t i = 0; i + 1 < P.start.size(); ++i)
+        for (std::uint32_t e = P.start[i]; e < P.start[i + 1]; ++e) P.owner[e] = std::uint32_t(i);
     if (meshes.empty())
     {
         triList_ = WallList();

@@ -24,7 +24,7 @@ struct WallList
     std::vector<std::uint32_t> start, wall, tri;
     std::vector<ContactState> state;
     std::vector<std::int64_t> ownerGid;     // gid of each owner index at the build
-    std::vector<std::uint32_t> owner;       // owner index of each entry
+    std::vector<std::uint32_t> owner;       // owner index of each entry (plane list only)
 
     bool built(std::size_t i) const { return i + 1 < start.size(); }
 };

@@ -30,7 +30,7 @@ Noise floor: the same measures between the flagship and its twin of group noise 
 Writes <out>/speedAccuracy.csv (the errors), curves.csv (the curves on the grid), then
 plots.py draws speedAccuracy.png and curves.png from those two files alone.
 """
-import argparse, csv, glob, json, os
+import argparse, csv, functools, glob, json, os
 import numpy as np
 
 import plots
@@ -54,6 +54,7 @@ def load(path, col=1):
     return np.array(rows) if rows else None
 
 
+@functools.lru_cache(maxsize=None)     # read once per results folder (asked several times)
 def curves(res):
     return dict(Tp=load(os.path.join(res, "bed.dat"), 1),
                 bedExit=load(os.path.join(res, "bedExitT.dat")),
