@@ -80,7 +80,7 @@ ParticleCellMap divided(const SphereSet& p, const CellLocator& locate)
     {
         if (!(p.radius[i] > 0.0) || !std::isfinite(p.radius[i]))
         {
-            requirePositive("divided", "radius of particle " + str(i), p.radius[i]);
+            failPositive("divided", ("radius of particle " + str(i)).c_str(), p.radius[i]);
         }
         const double r = p.radius[i];
         hits.clear();
@@ -153,7 +153,7 @@ std::vector<double> cellVoidFraction(const ParticleCellMap& map, const SphereSet
     for (std::size_t c = 0; c < eps.size(); ++c)
     {
         if (!(cellVolumes[c] > 0) || !std::isfinite(cellVolumes[c]))   // (the message only then)
-            requirePositive("cellVoidFraction", "volume of cell " + str(c), cellVolumes[c]);
+            failPositive("cellVoidFraction", ("volume of cell " + str(c)).c_str(), cellVolumes[c]);
         eps[c] = std::min(std::max(1.0 - eps[c] / cellVolumes[c], 0.0), 1.0);
     }
     return eps;

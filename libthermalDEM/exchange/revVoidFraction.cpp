@@ -113,7 +113,7 @@ std::vector<double> revVoidFraction(const SphereSet& p, const REVSettings& rev,
     {
         if (!(p.radius[i] > 0.0) || !std::isfinite(p.radius[i]))
         {
-            requirePositive(where, "radius of particle " + str(i), p.radius[i]);
+            failPositive(where, ("radius of particle " + str(i)).c_str(), p.radius[i]);
         }
         for (int k = 0; k < 3; ++k)
         {
