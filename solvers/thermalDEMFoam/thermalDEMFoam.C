@@ -30,9 +30,12 @@ Description
 #include "turbulentPrandtl.H"
 #include "stopSignals.H"
 #include "writeFailure.H"
+#include "keepFreedMemory.H"
 
 int main(int argc, char *argv[])
 {
+    keepFreedMemory();
+
     argList::addNote
     (
         "Transient incompressible solver for a fluid and a cloud of DEM particles"
