@@ -25,8 +25,10 @@ temperature theta = (T - T0)/(Tin - T0) (seed eq. 16; T0 = 25 C, Tin = 100 C, so
                  y = 0.2015 m (in the CSV only, where the run wrote them)
 Cost: cpu, the solver's ExecutionTime [s] (CPU time of the process; clock = ClockTime, the
 wall time, is in the CSV too).
-Noise floor: the same measures between the flagship and its twin of group noise (a DEM step
-0.2-0.5 % shorter) of the same sweep: those of the work folder, else of an import.
+Noise floor: the same measures between a run and its twin of group noise (a DEM step 0.2-0.6 %
+shorter, named <run>_N<steps>), for every pair of the flagship's family and of the reference's;
+a row per pair, and the floor (row noiseFloor) their mean. Those of the work folder, else of an
+import.
 Writes <out>/speedAccuracy.csv (the errors), curves.csv (the curves on the grid), then
 plots.py draws speedAccuracy.png and curves.png from those two files alone.
 """
@@ -64,8 +66,13 @@ def curves(res):
                 porosity=load(os.path.join(res, "bed.dat"), 4))
 
 
+# A curve may end this much before the grid (a CFD step of 0.032 s stops at 29.984 s of a
+# 30 s run); its last value is held over the rest [s].
+END_SLACK = 0.05
+
+
 def theta(c, grid):
-    if c is None or len(c) < 2 or c[-1, 0] < grid[-1] - 1e-9:
+    if c is None or len(c) < 2 or c[-1, 0] < grid[-1] - END_SLACK:
         return None
     return (np.interp(grid, c[:, 0], c[:, 1]) - T0) / (TIN - T0)
 
@@ -255,35 +262,50 @@ def main():
             "err_monitor", "t50_cooling", "err_t50_cooling", "theta_outlet_end",
             "theta_Tp_end", "pareto_outlet", "pareto_t50",
             "pareto_Tp", "note"]
-    var = [r for r in rows if r["group"] not in ("reference", "noise")
+    var = [r for r in rows if r["group"] not in ("reference", "noise", "noise pair")
            and r.get("err_outlet") is not None]
-    # the noise floor: the distance between the flagship and its twin with a slightly shorter
-    # DEM step (group noise), two equally good runs that part because the bed is chaotic;
-    # those of the work folder, else those of the first import
-    noise = None
-    mf = mn = None
+    # the noise floor: the distance between two equally good runs that part because the bed
+    # is chaotic: a run and its twin with a slightly shorter DEM step (group noise, named
+    # <run>_N<steps>), every pair within such a family (the flagship and its twins, the
+    # reference and its twin); the floor is the mean over the pairs. Those of the work
+    # folder, else those of the first import with a pair.
+    def distances(ma, mb):
+        ca, cb = thetas(ma, grid), thetas(mb, grid)
+        d = {}
+        for k in ["Tp", "bedExit", "monitor", "outlet"]:
+            d["err_" + k] = (float(np.sqrt(np.mean((ca[k] - cb[k]) ** 2)))
+                             if ca[k] is not None and cb[k] is not None else None)
+        for key, of in (("err_t50", t50of), ("err_t50_cooling", coolOf)):
+            ta, tb = of(ma), of(mb)
+            d[key] = abs(ta - tb) if ta is not None and tb is not None else None
+        return d
+
+    def noisePairs(ms):
+        pairs = []
+        for base in ("flagship", "reference"):
+            fam = [m for m in ms if m["ok"] and (m["name"].split(":")[-1] == base or (
+                m["group"] == "noise" and m["name"].split(":")[-1].startswith(base + "_N")))]
+            pairs += [(fam[i], fam[j]) for i in range(len(fam)) for j in range(i + 1, len(fam))]
+        return pairs
+
     sweeps = [[m for m in metas if "imported" not in m]]
     sweeps += [[m for m in metas if "imported" in m and m["dir"] == f] for f in a.imports]
-    for ms in sweeps:           # the pair of the work folder, else of the first import with one
-        mf = next((m for m in ms if m["name"].split(":")[-1] == "flagship" and m["ok"]), None)
-        mn = next((m for m in ms if m["group"] == "noise" and m["ok"]), None)
-        if mf and mn:
-            break
-    if mf and mn:
-        cf, cn = thetas(mf, grid), thetas(mn, grid)
-        noise = dict(name="%s vs %s" % (mn["name"], mf["name"]))
-        for k in ["Tp", "bedExit", "monitor", "outlet"]:
-            a_, b_ = cn[k], cf[k]
-            noise["err_" + k] = (float(np.sqrt(np.mean((a_ - b_) ** 2)))
-                                 if a_ is not None and b_ is not None else None)
-        tn, tf = t50of(mn), t50of(mf)
-        noise["err_t50"] = abs(tn - tf) if tn is not None and tf is not None else None
-        tn, tf = coolOf(mn), coolOf(mf)
-        noise["err_t50_cooling"] = abs(tn - tf) if tn is not None and tf is not None else None
+    pairs = next((p for p in (noisePairs(ms) for ms in sweeps) if p), [])
+    floor = {}
+    for ma, mb in pairs:
+        d = distances(ma, mb)
+        label = "%s vs %s" % (mb["name"], ma["name"])
+        rows.append(dict(name="noise: " + label, group="noise pair", ok=True, cpu=None,
+                         clock=None, note="distance between the two runs (not vs the reference)",
+                         **d))
+        for k, v in d.items():
+            if v is not None:
+                floor.setdefault(k, []).append(v)
+    if pairs:
         rows.append(dict(name="noiseFloor", group="noise", ok=True, cpu=None, clock=None,
-                         note="RMS difference %s - %s (not vs the reference)"
-                         % (mn["name"], mf["name"]),
-                         **{k: v for k, v in noise.items() if k.startswith("err")}))
+                         note="mean over %d pair(s): %s" % (len(pairs), "; ".join(
+                             "%s vs %s" % (b["name"], a_["name"]) for a_, b in pairs)),
+                         **{k: float(np.mean(v)) for k, v in floor.items()}))
     for key in ["err_outlet", "err_t50", "err_Tp"]:
         vk = [r for r in var if r.get(key) is not None]
         front = [vk[i]["name"] for i in pareto([(r["cpu"], max(r[key], 1e-5)) for r in vk])]

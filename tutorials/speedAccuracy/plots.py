@@ -110,7 +110,7 @@ def decade(ax):
 def chart(rows, out):
     ref = next(r for r in rows if r["name"] == "reference")
     noise = next((r for r in rows if r["name"] == "noiseFloor"), None)
-    var = [r for r in rows if r["group"] not in ("reference", "noise")
+    var = [r for r in rows if r["group"] not in ("reference", "noise", "noise pair")
            and number(r["err_outlet"]) is not None]
     end = number(ref["end"])
     fig, axs = plt.subplots(1, 3, figsize=(17, 6.8))
@@ -132,8 +132,13 @@ def chart(rows, out):
             handles.setdefault("Pareto front (no variant is both cheaper and closer)", h)
         if noise and number(noise.get(key)) is not None:
             h = ax.axhline(number(noise[key]), color="0.45", lw=1, ls="-.")
-            pair = noise.get("note", "").replace("RMS difference ", "").split(" (")[0]
-            pair = pair.replace(" - ", " against ") if pair else "flagship_N201 against flagship"
+            note = noise.get("note", "")
+            if note.startswith("mean over"):      # several pairs of equally good runs
+                pair = "mean distance of %s pairs of twin runs" % note.split()[2]
+            else:
+                pair = note.replace("RMS difference ", "").split(" (")[0]
+                pair = (pair.replace(" - ", " against ") if pair
+                        else "flagship_N201 against flagship")
             handles.setdefault("noise floor: %s (differences below it mean nothing)" % pair, h)
         h = ax.axvline(number(ref["cpu"]), color="0.6", lw=0.8, ls=":")
         handles.setdefault("CPU time of the reference (%.0f s)" % number(ref["cpu"]), h)

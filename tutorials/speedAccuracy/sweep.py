@@ -117,7 +117,19 @@ def wholeVariants():
             V("E6900x_dt8e-3_N930", "CFD step (E 1e7)", E=E, dt=8e-3, demDeltaT=8e-3 / 930),
             V("E6900x_dt16e-3_N1860", "CFD step (E 1e7)", E=E, dt=16e-3,
               demDeltaT=16e-3 / 1860),
-            V("E2300x_dt4e-3_N722", "E 3e7 at the advisor's limit", dt=dt, demDeltaT=dt / 722)]
+            V("E2300x_dt4e-3_N722", "E 3e7 at the advisor's limit", dt=dt, demDeltaT=dt / 722),
+            # second round: a noise twin of the reference (the solver's auto step is 5e-4/172),
+            # a third flagship run (N464 is above the advisor's limit: refused), the
+            # cell-centre void fraction, longer and shorter CFD steps
+            V("reference_N173", "noise", dt=5e-4, demDeltaT=5e-4 / 173),
+            V("flagship_N467", "noise", E=E, dt=dt, demDeltaT=dt / 467),
+            V("centre_mesh9x125_alphaMin0.2", "void fraction", E=E, dt=dt, cvf="centre",
+              mesh=(9, 125), alphaMin=0.2, demDeltaT=dt / 465),
+            V("E6900x_dt32e-3_N3720", "CFD step (E 1e7)", E=E, dt=32e-3,
+              demDeltaT=32e-3 / 3720),
+            V("E6900x_dt2e-3_N233", "CFD step (E 1e7)", E=E, dt=2e-3, demDeltaT=2e-3 / 233),
+            V("E6900x_dt64e-3_N7440", "CFD step (E 1e7)", E=E, dt=64e-3,
+              demDeltaT=64e-3 / 7440)]
 
 
 def variants(which):
