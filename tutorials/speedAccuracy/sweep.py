@@ -129,7 +129,8 @@ def wholeVariants():
               demDeltaT=32e-3 / 3720),
             V("E6900x_dt2e-3_N233", "CFD step (E 1e7)", E=E, dt=2e-3, demDeltaT=2e-3 / 233),
             V("E6900x_dt64e-3_N7440", "CFD step (E 1e7)", E=E, dt=64e-3,
-              demDeltaT=64e-3 / 7440)]
+              demDeltaT=64e-3 / 7440),
+            V("E6900x_dt1e-3_N117", "CFD step (E 1e7)", E=E, dt=1e-3, demDeltaT=1e-3 / 117)]
 
 
 def variants(which):
