@@ -216,10 +216,21 @@ def main():
         print("chart.py: %s left out: its curves end at %g s, the reference's at %g s"
               % (m["name"], m["grid"][-1], end))
     metas = [m for m in metas if not any(m is o for o in offGrid)]
-    rth = thetas(ref, grid)
-    rt50 = t50of(ref)
     coolOf = lambda m: None if "imported" in m else t50cooling(curves(m["dir"])["outlet"])
-    rt50c = coolOf(ref)
+
+    # the errors of run ma against run mb: RMS of each theta curve's difference on the grid,
+    # the differences of the t50s (a variant against the reference, and the twins' pairs)
+    def distances(ma, mb):
+        ca, cb = thetas(ma, grid), thetas(mb, grid)
+        d = {}
+        for k in ["Tp", "bedExit", "monitor", "outlet"]:
+            d["err_" + k] = (float(np.sqrt(np.mean((ca[k] - cb[k]) ** 2)))
+                             if ca[k] is not None and cb[k] is not None else None)
+        for key, of in (("err_t50", t50of), ("err_t50_cooling", coolOf)):
+            ta, tb = of(ma), of(mb)
+            d[key] = abs(ta - tb) if ta is not None and tb is not None else None
+        return d
+
     rows = []
     for m in metas:
         row = dict(name=m["name"], group=m["group"], E=m["E"], softening=6.9e10 / m["E"],
@@ -240,16 +251,9 @@ def main():
                                                       msg[0] if msg else "?")
         if m["ok"] and m["end"] == end:
             c = thetas(m, grid)
-            for k in ["Tp", "bedExit", "monitor", "outlet"]:
-                th = c[k]
-                row["err_" + k] = (float(np.sqrt(np.mean((th - rth[k]) ** 2)))
-                                   if th is not None and rth[k] is not None else None)
+            row.update(distances(m, ref))
             row["t50"] = t50of(m)
-            row["err_t50"] = (abs(row["t50"] - rt50) if row["t50"] is not None
-                              and rt50 is not None else None)
             row["t50_cooling"] = coolOf(m)
-            row["err_t50_cooling"] = (abs(row["t50_cooling"] - rt50c) if row["t50_cooling"]
-                                      is not None and rt50c is not None else None)
             row["theta_Tp_end"] = float(c["Tp"][-1])
             row["theta_outlet_end"] = float(c["outlet"][-1])
         rows.append(row)
@@ -269,17 +273,6 @@ def main():
     # <run>_N<steps>), every pair within such a family (the flagship and its twins, the
     # reference and its twin); the floor is the mean over the pairs. Those of the work
     # folder, else those of the first import with a pair.
-    def distances(ma, mb):
-        ca, cb = thetas(ma, grid), thetas(mb, grid)
-        d = {}
-        for k in ["Tp", "bedExit", "monitor", "outlet"]:
-            d["err_" + k] = (float(np.sqrt(np.mean((ca[k] - cb[k]) ** 2)))
-                             if ca[k] is not None and cb[k] is not None else None)
-        for key, of in (("err_t50", t50of), ("err_t50_cooling", coolOf)):
-            ta, tb = of(ma), of(mb)
-            d[key] = abs(ta - tb) if ta is not None and tb is not None else None
-        return d
-
     def noisePairs(ms):
         pairs = []
         for base in ("flagship", "reference"):
