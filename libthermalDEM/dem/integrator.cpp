@@ -24,10 +24,11 @@ void prepare(RelaxWeights& w, std::size_t n, double h, double dt)
 // components in small buffers, then the kicks and the drift run over the block's components
 // (flat doubles, stride 1) and the temperature over its particles; a select stands for the
 // branch on beta 0. Per particle the same operations as one particle at a time (how the
-// compiler fuses multiply-adds may differ: round-off).
+// compiler fuses multiply-adds may differ: round-off). Dry: no particle has drag or an
+// external force (RelaxWeights::dry), so the kicks skip the fluid's arrays.
 enum class Sweep { kickDrift, kickHeat, kickHeatKickDrift };
 
-template<Sweep S, bool Exponential>
+template<Sweep S, bool Exponential, bool Dry>
 bool sweep(Particles& p, const RelaxWeights& w, double dt, const Vec3& gravity,
            const double* __restrict xb, double halfSkin2)
 {
@@ -58,11 +59,17 @@ bool sweep(Particles& p, const RelaxWeights& w, double dt, const Vec3& gravity,
         for (std::size_t j = 0; j < nb; ++j)
         {
             const std::size_t i = i0 + j;
-            const double im = invMass[i], b = beta[i];
+            const double im = invMass[i], hii = h * invInertia[i];
             for (std::size_t c = 3 * j; c < 3 * j + 3; ++c)
             {
-                imq[c] = im; bq[c] = b; kq[c] = b * im; mq[c] = mass[i]; wq[c] = kw[i];
-                hiq[c] = h * invInertia[i];
+                imq[c] = im;
+                hiq[c] = hii;
+            }
+            if (Dry) continue;
+            const double b = beta[i];
+            for (std::size_t c = 3 * j; c < 3 * j + 3; ++c)
+            {
+                bq[c] = b; kq[c] = b * im; mq[c] = mass[i]; wq[c] = kw[i];
             }
         }
         // the block's components
@@ -80,6 +87,12 @@ bool sweep(Particles& p, const RelaxWeights& w, double dt, const Vec3& gravity,
         auto kick = [&](std::size_t q)
         {
             const double a = imq[q] * f[q] + gq[q];
+            if (Dry)
+            {
+                v[q] += h * a;
+                om[q] += hiq[q] * tq[q];
+                return;
+            }
             const double dv = bq[q] == 0 ? h * a : wq[q] * (a + kq[q] * (uf[q] - v[q]));
             v[q] += dv;
             fi[q] = bq[q] == 0 ? fi[q] : fi[q] + (mq[q] * dv - h * (f[q] + mq[q] * gq[q]));
@@ -118,7 +131,7 @@ bool sweep(Particles& p, const RelaxWeights& w, double dt, const Vec3& gravity,
         {
             kick(q);
             x[q] += dt * v[q];
-            f[q] = fe[q];
+            f[q] = Dry ? 0.0 : fe[q];
             tq[q] = 0;
         }
         for (std::size_t i = i0; i < i0 + nb; ++i) Q[i] = qe[i];
@@ -138,9 +151,13 @@ bool sweep(Particles& p, const RelaxWeights& w, double dt, const Vec3& gravity,
            TemperatureIntegrator integrator, const Vec3* xBuild, double halfSkin2)
 {
     const double* xb = xBuild ? &xBuild->x : nullptr;
+    if (w.dry)
+        return integrator == TemperatureIntegrator::exponential
+             ? sweep<S, true, true>(p, w, dt, gravity, xb, halfSkin2)
+             : sweep<S, false, true>(p, w, dt, gravity, xb, halfSkin2);
     return integrator == TemperatureIntegrator::exponential
-         ? sweep<S, true>(p, w, dt, gravity, xb, halfSkin2)
-         : sweep<S, false>(p, w, dt, gravity, xb, halfSkin2);
+         ? sweep<S, true, false>(p, w, dt, gravity, xb, halfSkin2)
+         : sweep<S, false, false>(p, w, dt, gravity, xb, halfSkin2);
 }
 
 } // namespace
@@ -152,8 +169,10 @@ void refreshWeights(const Particles& p, double dt, TemperatureIntegrator integra
     const std::size_t n = p.nOwned;
     prepare(w, n, h, dt);
     const bool exponential = integrator == TemperatureIntegrator::exponential;
+    bool dry = true;
     for (std::size_t i = 0; i < n; ++i)
     {
+        dry = dry && p.beta[i] == 0 && p.fExt[i].x == 0 && p.fExt[i].y == 0 && p.fExt[i].z == 0;
         // h phi(k h) and dt phi(g dt), from the store when the rate is the one they came from
         const double k = p.beta[i] * p.invMass[i];
         if (w.k[i] != k) { w.k[i] = k; w.kickW[i] = h * relaxWeight(k * h); }
@@ -161,6 +180,7 @@ void refreshWeights(const Particles& p, double dt, TemperatureIntegrator integra
         const double g = p.hS[i] * p.invHeatCapacity[i];
         if (w.g[i] != g) { w.g[i] = g; w.heatW[i] = dt * relaxWeight(g * dt); }
     }
+    w.dry = dry;
 }
 
 const Selector<TemperatureIntegrator>& temperatureIntegrators()

@@ -39,6 +39,9 @@ struct RelaxWeights
 {
     std::vector<double> k, kickW, g, heatW;
     double h = 0, dt = 0;
+    // no owned particle exchanges momentum with a fluid (every beta and fExt 0): the kicks
+    // then read none of the fluid's arrays (a dry scene pays nothing for the coupling)
+    bool dry = false;
 };
 
 // Bring the weights of the owned particles up to their present rates and this dt: before the
