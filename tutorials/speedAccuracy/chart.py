@@ -77,30 +77,30 @@ def theta(c, grid):
     return (np.interp(grid, c[:, 0], c[:, 1]) - T0) / (TIN - T0)
 
 
-def t50(c, level=0.5):
-    """First time the outlet theta reaches level (linear interpolation), None if never."""
-    if c is None or len(c) < 2:
+def crossing(c, level, rising, after=-np.inf):
+    """First time after `after` that the outlet theta of curve c reaches level from below
+    (rising) or falls to it (linear interpolation from the sample before), None if never."""
+    if c is None or len(c) < 2 or c[-1, 0] <= after:
         return None
     th = (c[:, 1] - T0) / (TIN - T0)
-    k = np.nonzero(th >= level)[0]
+    hit = th >= level if rising else th <= level
+    k = np.nonzero((c[:, 0] > after) & hit)[0]
     if len(k) == 0 or k[0] == 0:
         return None
     i = k[0]
     return float(c[i - 1, 0] + (level - th[i - 1]) * (c[i, 0] - c[i - 1, 0]) / (th[i] - th[i - 1]))
 
 
+def t50(c, level=0.5):
+    """First time the outlet theta reaches level, None if never."""
+    return crossing(c, level, rising=True)
+
+
 def t50cooling(c, switch=15.0, level=0.5):
     """First time after the switch to cold water (the flagship's 15 s) that the outlet theta
-    falls to level, measured from the switch (linear interpolation), None if never."""
-    if c is None or len(c) < 2 or c[-1, 0] <= switch:
-        return None
-    th = (c[:, 1] - T0) / (TIN - T0)
-    k = np.nonzero((c[:, 0] > switch) & (th <= level))[0]
-    if len(k) == 0 or k[0] == 0:
-        return None
-    i = k[0]
-    t = c[i - 1, 0] + (level - th[i - 1]) * (c[i, 0] - c[i - 1, 0]) / (th[i] - th[i - 1])
-    return float(t - switch)
+    falls to level, measured from the switch, None if never."""
+    t = crossing(c, level, rising=False, after=switch)
+    return None if t is None else t - switch
 
 
 def pareto(points, ctol=1.05, etol=1.05):
