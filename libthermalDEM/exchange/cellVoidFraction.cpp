@@ -78,10 +78,7 @@ ParticleCellMap divided(const SphereSet& p, const CellLocator& locate)
     static const std::vector<Vec3> unit = dividedPoints(1.0);
     for (std::size_t i = 0; i < p.n; ++i)
     {
-        if (!(p.radius[i] > 0.0) || !std::isfinite(p.radius[i]))
-        {
-            failPositive("divided", ("radius of particle " + str(i)).c_str(), p.radius[i]);
-        }
+        requirePositive("divided", "radius of particle", i, p.radius[i]);
         const double r = p.radius[i];
         hits.clear();
         for (const Vec3& o : unit)
@@ -152,8 +149,7 @@ std::vector<double> cellVoidFraction(const ParticleCellMap& map, const SphereSet
     std::vector<double> eps = cellSolidVolume(map, p, cellVolumes.size());
     for (std::size_t c = 0; c < eps.size(); ++c)
     {
-        if (!(cellVolumes[c] > 0) || !std::isfinite(cellVolumes[c]))   // (the message only then)
-            failPositive("cellVoidFraction", ("volume of cell " + str(c)).c_str(), cellVolumes[c]);
+        requirePositive("cellVoidFraction", "volume of cell", c, cellVolumes[c]);
         eps[c] = std::min(std::max(1.0 - eps[c] / cellVolumes[c], 0.0), 1.0);
     }
     return eps;

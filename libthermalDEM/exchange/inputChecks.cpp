@@ -10,6 +10,12 @@ void failPositive(const char* where, const char* keyword, double value)
     throw InputError(where, keyword, str(value), "a finite number > 0");
 }
 
+void failPositive(const char* where, const char* what, std::size_t index, double value)
+{
+    throw InputError(where, std::string(what) + " " + str(index), str(value),
+                     "a finite number > 0");
+}
+
 void failNonNegative(const char* where, const char* keyword, double value)
 {
     throw InputError(where, keyword, str(value), "a finite number >= 0");

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 
 namespace thermalDEM {
 namespace exchange {
@@ -13,11 +14,21 @@ namespace exchange {
 [[noreturn]] void failPositive(const char* where, const char* keyword, double value);
 [[noreturn]] void failNonNegative(const char* where, const char* keyword, double value);
 [[noreturn]] void failVoidFraction(const char* where, double eps);
+[[noreturn]] void failPositive(const char* where, const char* what, std::size_t index,
+                               double value);
 
 // value > 0 and finite
 inline void requirePositive(const char* where, const char* keyword, double value)
 {
     if (!(value > 0.0) || !std::isfinite(value)) failPositive(where, keyword, value);
+}
+
+// value > 0 and finite, for the index-th of many (keyword "<what> <index>", e.g. "radius of
+// particle 17"; composed only on failure)
+inline void requirePositive(const char* where, const char* what, std::size_t index,
+                            double value)
+{
+    if (!(value > 0.0) || !std::isfinite(value)) failPositive(where, what, index, value);
 }
 
 // value >= 0 and finite

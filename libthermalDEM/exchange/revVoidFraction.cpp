@@ -111,10 +111,7 @@ std::vector<double> revVoidFraction(const SphereSet& p, const REVSettings& rev,
     double rMax = 0.0;
     for (std::size_t i = 0; i < p.n; ++i)
     {
-        if (!(p.radius[i] > 0.0) || !std::isfinite(p.radius[i]))
-        {
-            failPositive(where, ("radius of particle " + str(i)).c_str(), p.radius[i]);
-        }
+        requirePositive(where, "radius of particle", i, p.radius[i]);
         for (int k = 0; k < 3; ++k)
         {
             if (!std::isfinite(p.centre[i][k]))
