@@ -133,9 +133,10 @@ def chart(rows, out):
         if noise and number(noise.get(key)) is not None:
             h = ax.axhline(number(noise[key]), color="0.45", lw=1, ls="-.")
             note = noise.get("note", "")
-            if note.startswith("mean over"):      # several pairs of equally good runs
-                pair = "mean distance of %s pairs of twin runs" % note.split()[2]
-            else:
+            pairs = sum(1 for r in rows if r["group"] == "noise pair")
+            if pairs:                             # the floor is the mean over twin pairs
+                pair = "mean distance of %d pairs of twin runs" % pairs
+            else:                                 # an earlier chart: one pair, in the note
                 pair = note.replace("RMS difference ", "").split(" (")[0]
                 pair = (pair.replace(" - ", " against ") if pair
                         else "flagship_N201 against flagship")
